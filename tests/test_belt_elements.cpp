@@ -1,5 +1,6 @@
 // Belt element kernels (ftire/belt_elements.h): analytic Jacobians against central finite
-// differences, forces against energy gradients, rigid-body invariance.
+// differences, forces against energy gradients, rigid-body invariance, the unilateral flange
+// springs.
 //
 // Tolerance of every FD comparison: steps h = 1e-6 in m (positions ~0.3 m) or rad give a
 // truncation error ~ (h / L)^2 ~ 1e-11 and a round-off error ~ eps |f| / (h |J|) ~ 1e-9
@@ -185,6 +186,132 @@ TEST(BeltRimMeasure, TangentialMeasureIsTheArcOfThePolarAngle) {
   const ftire::RimMeasure w =
       ftire::rim_measure(RimDirection::kTangential, ring_point(0.3, -kPi + 0.01), kPi - 0.01, 0.3);
   EXPECT_NEAR(w.value, 0.3 * 0.02, 1e-12);
+}
+
+// flange springs of a node on a 100-node ring (arc 18.85 mm): k' = 1e7 N/m^2,
+// k2' = 1e10 N/m^3, c' = 5e3 N s/m^2 per metre; belt width 0.16 m, r_e = 0.29 m
+ftire::FlangeLaw flange_law() { return {0.29, 1.885e5, 1.885e8, 94.0}; }
+constexpr double kBeltWidth = 0.16;
+const Eigen::Vector4d kAtRest = Eigen::Vector4d::Zero();
+
+// u = (x, z, beta, kappa) of a node at polar angle theta and distance rho from the axis
+Eigen::Vector4d flange_coordinates(double rho, double theta, double beta, double kappa) {
+  return {rho * std::sin(theta), rho * std::cos(theta), beta, kappa};
+}
+
+TEST(BeltFlangeSpring, JacobiansMatchFiniteDifferencesOnBothSidesWhileEngaged) {
+  // 3 mm inside r_e, tilted (beta: edges +-1.6 mm) and bent (kappa: edges -0.8 mm): both
+  // sides engaged (g = -5.4 mm and -2.2 mm), the damper closing on one side and opening on
+  // the other, neither clipped
+  const Eigen::Vector4d u = flange_coordinates(0.287, 0.7, 0.02, -0.03);
+  const Eigen::Vector4d ud(0.3, -0.5, 2.0, -1.0);
+  for (const double side : {1.0, -1.0}) {
+    const ftire::FlangeResult r = ftire::flange_spring(flange_law(), side, kBeltWidth, u, ud);
+    ASSERT_LT(r.gap, -1e-3) << "side " << side;
+    ASSERT_GT(r.force, 0.0);
+    const auto fu = [&](const VectorXd& x) -> VectorXd {
+      return ftire::flange_spring(flange_law(), side, kBeltWidth, x, ud).force_u;
+    };
+    const auto fv = [&](const VectorXd& x) -> VectorXd {
+      return ftire::flange_spring(flange_law(), side, kBeltWidth, u, x).force_u;
+    };
+    EXPECT_LT(relative_error(r.dforce_du, central_jacobian(fu, u, kH)), kTol) << "side " << side;
+    EXPECT_LT(relative_error(r.dforce_dv, central_jacobian(fv, ud, kH)), kTol) << "side " << side;
+    // the rho Hessian (F H) is part of it: without it the error is of order F / (rho |J|)
+    const Eigen::Vector2d n = u.head<2>() / 0.287;
+    Eigen::Matrix4d no_h = r.dforce_du;
+    no_h.topLeftCorner<2, 2>() -=
+        r.force * (Eigen::Matrix2d::Identity() - n * n.transpose()) / 0.287;
+    EXPECT_GT(relative_error(no_h, central_jacobian(fu, u, kH)), 1e-3);
+  }
+}
+
+TEST(BeltFlangeSpring, ForceIsMinusTheEnergyGradient) {
+  const Eigen::Vector4d u = flange_coordinates(0.286, -2.1, -0.015, 0.02);
+  for (const double side : {1.0, -1.0}) {
+    const auto energy = [&](const VectorXd& x) -> VectorXd {
+      return VectorXd::Constant(
+          1, ftire::flange_spring(flange_law(), side, kBeltWidth, x, Eigen::Vector4d::Zero())
+                 .energy);
+    };
+    const ftire::FlangeResult r =
+        ftire::flange_spring(flange_law(), side, kBeltWidth, u, Eigen::Vector4d::Zero());
+    ASSERT_LT(r.gap, 0.0);
+    EXPECT_LT(relative_error(-central_jacobian(energy, u, 1e-7).transpose(), r.force_u), kTol);
+    // E = k g^2/2 - k2 g^3/3, F = k (-g) + k2 g^2
+    const double g = r.gap, k = flange_law().stiffness, k2 = flange_law().stiffness_quadratic;
+    EXPECT_NEAR(r.energy, 0.5 * k * g * g - k2 * g * g * g / 3.0, 1e-12);
+    EXPECT_NEAR(r.force, -k * g + k2 * g * g, 1e-9);
+  }
+}
+
+TEST(BeltFlangeSpring, OpenFlangeCarriesNothing) {
+  // 2 mm outside r_e, tilted and bent within the gap; and exactly at contact
+  for (const Eigen::Vector4d& u :
+       {flange_coordinates(0.292, 1.3, 0.01, 0.02), flange_coordinates(0.29, 0.4, 0.0, 0.0)}) {
+    for (const double side : {1.0, -1.0}) {
+      const Eigen::Vector4d ud(1.0, -3.0, 5.0, 2.0);
+      const ftire::FlangeResult r = ftire::flange_spring(flange_law(), side, kBeltWidth, u, ud);
+      EXPECT_GE(r.gap, 0.0);
+      EXPECT_EQ(r.force, 0.0);
+      EXPECT_EQ(r.energy, 0.0);
+      EXPECT_EQ(r.force_u.norm(), 0.0);
+      EXPECT_EQ(r.dforce_du.norm(), 0.0);
+      EXPECT_EQ(r.dforce_dv.norm(), 0.0);
+    }
+  }
+}
+
+TEST(BeltFlangeSpring, GapFollowsTheEdgeRadiusAndTorsionEngagesOneSideFirst) {
+  // node 1 mm outside r_e; beta > 0 lifts the left (+y) edge by (b/2) beta and lowers the right
+  const double beta = 0.03;  // edges +-2.4 mm
+  const Eigen::Vector4d u = flange_coordinates(0.291, 2.5, beta, 0.0);
+  const ftire::FlangeLaw law = flange_law();
+  const ftire::FlangeResult left = ftire::flange_spring(law, 1.0, kBeltWidth, u, kAtRest);
+  const ftire::FlangeResult right = ftire::flange_spring(law, -1.0, kBeltWidth, u, kAtRest);
+  EXPECT_NEAR(left.gap, 0.001 + 0.08 * beta, 1e-15);
+  EXPECT_NEAR(right.gap, 0.001 - 0.08 * beta, 1e-15);
+  EXPECT_EQ(left.force, 0.0);
+  EXPECT_GT(right.force, 0.0);
+  // the right flange pushes the node outwards and turns the section towards negative beta
+  EXPECT_GT(right.force_u.head<2>().dot(u.head<2>()), 0.0);
+  EXPECT_LT(right.force_u(2), 0.0);
+  // kappa > 0 lifts both edges by kappa b/6
+  const ftire::FlangeResult bent = ftire::flange_spring(
+      law, 1.0, kBeltWidth, flange_coordinates(0.291, 2.5, 0.0, 0.06), kAtRest);
+  EXPECT_NEAR(bent.gap, 0.001 + 0.06 * kBeltWidth / 6.0, 1e-15);
+}
+
+TEST(BeltFlangeSpring, StiffnessIsProgressiveAndTheDamperCannotPull) {
+  const ftire::FlangeLaw law = flange_law();
+  double slope_prev = 0.0;
+  for (double g : {-1e-4, -1e-3, -3e-3, -6e-3}) {
+    const Eigen::Vector4d u = flange_coordinates(0.29 + g, 0.0, 0.0, 0.0);
+    const ftire::FlangeResult r = ftire::flange_spring(law, 1.0, kBeltWidth, u, kAtRest);
+    // radial stiffness -d f_z / dz at the top node: k + 2 k2 |g|, growing with the penetration
+    const double slope = -r.dforce_du(1, 1);
+    EXPECT_NEAR(slope, law.stiffness + 2.0 * law.stiffness_quadratic * (-g), 1e-6 * slope);
+    EXPECT_GT(slope, slope_prev);
+    slope_prev = slope;
+  }
+  // a purely quadratic law is C1 at contact: slope 2 k2 |g| -> 0
+  ftire::FlangeLaw quadratic = law;
+  quadratic.stiffness = 0.0;
+  const ftire::FlangeResult q = ftire::flange_spring(
+      quadratic, 1.0, kBeltWidth, flange_coordinates(0.29 - 1e-9, 0.0, 0.0, 0.0), kAtRest);
+  EXPECT_LT(-q.dforce_du(1, 1), 1.0);
+  // separating (g_dot = +2 m/s) 5 mm inside: spring 5.7e3 N, damper -188 N...
+  const Eigen::Vector4d u = flange_coordinates(0.285, 0.0, 0.0, 0.0);
+  const ftire::FlangeResult slow =
+      ftire::flange_spring(law, 1.0, kBeltWidth, u, Eigen::Vector4d(0.0, 2.0, 0.0, 0.0));
+  EXPECT_NEAR(slow.force, law.stiffness * 0.005 + law.stiffness_quadratic * 25e-6 - 94.0 * 2.0,
+              1e-9);
+  // ...and at 100 m/s the damper (-9.4e3 N) would pull: clipped to zero, no tangent either
+  const ftire::FlangeResult fast =
+      ftire::flange_spring(law, 1.0, kBeltWidth, u, Eigen::Vector4d(0.0, 100.0, 0.0, 0.0));
+  EXPECT_EQ(fast.force, 0.0);
+  EXPECT_EQ(fast.dforce_du.norm(), 0.0);
+  EXPECT_GT(fast.energy, 0.0);  // the spring is still compressed
 }
 
 // a pair of neighbours on a 100-node ring, stretched, bent out of plane and moved

@@ -151,12 +151,50 @@ TEST(BeltParameters, BadInternalDataIsReportedWithItsKeyPath) {
   std::string basic = read_text(kFixture);
   basic = basic.substr(0, basic.find("\n---\n") + 1);
   EXPECT_NE(error_of(basic).find("no preprocessed data"), std::string::npos);
-  // every documented name is unique and has a unit
+  // every documented name is unique, has a unit and a row in docs/ftire-structure.md
+  const std::string doc = read_text(std::string(FTIRE_SOURCE_DIR) + "/docs/ftire-structure.md");
   std::set<std::string> names;
   for (const ftire::BeltParameterName& n : ftire::belt_parameter_names()) {
     EXPECT_TRUE(names.insert(n.name).second) << n.name;
     EXPECT_FALSE(n.unit.empty()) << n.name;
+    EXPECT_NE(doc.find("| `" + n.name + "` | " + n.unit + " |"), std::string::npos) << n.name;
   }
+}
+
+TEST(BeltParameters, FlangeSpringsAreOptionalAndChecked) {
+  // absent: no flange springs
+  const ftire::TireDataFile f = ftire::load_tire_data_file(kFixture);
+  EXPECT_FALSE(ftire::belt_parameters_from(f, kFixture).flange.enabled());
+  // present: read as given
+  const std::string width = "belt_width_m: 0.15";
+  const std::string flange = "\n    belt_flange_engage_radius_m: 0.262"
+                             "\n    belt_flange_stiffness_n_m2: 2.0e7"
+                             "\n    belt_flange_stiffness_quadratic_n_m3: 1.0e10"
+                             "\n    belt_flange_damping_n_s_m2: 500";
+  const ftire::BeltParameters p = ftire::belt_parameters_from(
+      ftire::parse_tire_data(edited(width, width + flange), "edited.yaml"), "edited.yaml");
+  EXPECT_TRUE(p.flange.enabled());
+  EXPECT_DOUBLE_EQ(p.flange.engage_radius, 0.262);
+  EXPECT_DOUBLE_EQ(p.flange.stiffness, 2.0e7);
+  EXPECT_DOUBLE_EQ(p.flange.stiffness_quadratic, 1.0e10);
+  EXPECT_DOUBLE_EQ(p.flange.damping, 500.0);
+  const ftire::BeltModel model(p);
+  EXPECT_NEAR(model.flange_law().stiffness, 2.0e7 * 2.0 * kPi * 0.304 / 100, 1e-6);
+  // misuse: a stiffness without the radius, a radius outside the belt, a negative value
+  EXPECT_NE(error_of(edited(width, width + "\n    belt_flange_stiffness_n_m2: 2.0e7"))
+                .find("flange.engage_radius must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited(width, width + "\n    belt_flange_engage_radius_m: 0.31"
+                                           "\n    belt_flange_stiffness_n_m2: 2.0e7"))
+                .find("flange.engage_radius must be < radius"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited(width, width + "\n    belt_flange_engage_radius_m: 0.262"))
+                .find("flange.stiffness or flange.stiffness_quadratic must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited(width, width + "\n    belt_flange_engage_radius_m: 0.262"
+                                           "\n    belt_flange_stiffness_quadratic_n_m3: -1"))
+                .find("preprocessed.internal.belt_flange_stiffness_quadratic_n_m3"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -152,6 +152,38 @@ NodeRimResult node_rim_element(const RimElementLaw& law, RimDirection direction,
   return r;
 }
 
+FlangeResult flange_spring(const FlangeLaw& law, double side, double width,
+                           const Eigen::Vector4d& u, const Eigen::Vector4d& u_dot) {
+  assert(side == 1.0 || side == -1.0);
+  FlangeResult r;
+  const double rho = std::hypot(u(0), u(1));
+  assert(rho > 0.0);
+  const double nx = u(0) / rho, nz = u(1) / rho;
+  // g = rho + s (b/2) beta + kappa b/6 - r_e
+  r.gradient << nx, nz, 0.5 * side * width, width / 6.0;
+  r.gap = rho + r.gradient(2) * u(2) + r.gradient(3) * u(3) - law.engage_radius;
+  if (r.gap >= 0.0) return r;
+
+  const double g = r.gap;
+  r.energy = 0.5 * law.stiffness * g * g - law.stiffness_quadratic * g * g * g / 3.0;
+  const double spring = -law.stiffness * g + law.stiffness_quadratic * g * g;
+  const double force = spring - law.damping * r.gradient.dot(u_dot);
+  if (force <= 0.0) return r;  // separating faster than the spring can follow: no pull
+
+  r.force = force;
+  r.force_u = force * r.gradient;
+  Eigen::Matrix4d h = Eigen::Matrix4d::Zero();
+  h(0, 0) = nz * nz / rho;
+  h(1, 1) = nx * nx / rho;
+  h(0, 1) = h(1, 0) = -nx * nz / rho;
+  const double f_g = -law.stiffness + 2.0 * law.stiffness_quadratic * g;
+  // dF/du = F_g G - c H u_dot (the rate g_dot = G . u_dot depends on u through G)
+  const Eigen::Vector4d df_du = f_g * r.gradient - law.damping * (h * u_dot);
+  r.dforce_du = r.gradient * df_du.transpose() + force * h;
+  r.dforce_dv = -law.damping * r.gradient * r.gradient.transpose();
+  return r;
+}
+
 PairResult belt_extension(const Vector3d& p_i, const Vector3d& p_j, double pretension,
                           double stiffness, double rest_length) {
   PairResult r;

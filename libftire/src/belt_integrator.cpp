@@ -15,6 +15,7 @@ struct BeltIntegrator::Solver {
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
   bool analyzed = false;
   Eigen::SparseMatrix<double> mass;
+  Eigen::SparseMatrix<double> pattern;  // zero-valued union of all load patterns (may be empty)
 };
 
 const char* to_string(BeltStepTermination t) {
@@ -61,12 +62,27 @@ BeltIntegrator::BeltIntegrator(const BeltModel& model, const BeltIntegratorOptio
 BeltIntegrator::~BeltIntegrator() = default;
 
 void BeltIntegrator::initialize(BeltState& state, const BeltConditions& conditions) {
+  initialize(state, conditions, Eigen::VectorXd::Zero(model_.dof_count()));
+}
+
+void BeltIntegrator::initialize(BeltState& state, const BeltConditions& conditions,
+                                const Eigen::VectorXd& extra_force) {
   evaluate_belt(model_, conditions, state, state.position, state.velocity, 0.0, false, eval_);
-  f0_ = eval_.force;
+  f0_ = eval_.force + extra_force;
   state.acceleration = f0_.cwiseQuotient(model_.mass_diagonal());
 }
 
+void BeltIntegrator::set_load_pattern(const Eigen::SparseMatrix<double>& pattern) {
+  solver_->pattern = 0.0 * pattern;
+  solver_->analyzed = false;
+}
+
 BeltStepSummary BeltIntegrator::step(BeltState& state, const BeltConditions& c, double h) {
+  return step(state, c, h, nullptr);
+}
+
+BeltStepSummary BeltIntegrator::step(BeltState& state, const BeltConditions& c, double h,
+                                     const LinearizedLoad* load) {
   const auto start = std::chrono::steady_clock::now();
   BeltStepSummary summary;
   const Eigen::VectorXd& m = model_.mass_diagonal();
@@ -87,6 +103,11 @@ BeltStepSummary BeltIntegrator::step(BeltState& state, const BeltConditions& c, 
     a1 = (q1 - q0 - h * v0 - h * h * (0.5 - beta_) * a0) / bh2;
     v1 = v0 + h * ((1.0 - gamma_) * a0 + gamma_ * a1);
     evaluate_belt(model_, c, state, q1, v1, h, true, eval_);
+    if (load) {
+      eval_.force += load->force;
+      if (load->stiffness.nonZeros() > 0) eval_.force += load->stiffness * (q1 - load->position);
+      if (load->damping.nonZeros() > 0) eval_.force += load->damping * (v1 - load->velocity);
+    }
     const Eigen::VectorXd inertia = m.cwiseProduct((1.0 - alpha_m_) * a1 + alpha_m_ * a0);
     r = inertia - (1.0 - alpha_f_) * eval_.force - alpha_f_ * f0_;
     summary.iterations = it + 1;
@@ -103,8 +124,13 @@ BeltStepSummary BeltIntegrator::step(BeltState& state, const BeltConditions& c, 
       converged = true;
       break;
     }
-    const Eigen::SparseMatrix<double> jac =
+    Eigen::SparseMatrix<double> jac =
         c_mass * solver_->mass - (1.0 - alpha_f_) * (eval_.stiffness + c_damp * eval_.damping);
+    // A fixed pattern for the LU's one symbolic analysis: the union with the declared load
+    // pattern (zeros), whatever part of it the load fills this step.
+    if (solver_->pattern.nonZeros() > 0) jac = jac + solver_->pattern;
+    if (load && load->stiffness.nonZeros() > 0) jac -= (1.0 - alpha_f_) * load->stiffness;
+    if (load && load->damping.nonZeros() > 0) jac -= (1.0 - alpha_f_) * c_damp * load->damping;
     if (!solver_->analyzed) {
       solver_->lu.analyzePattern(jac);
       solver_->analyzed = true;

@@ -2,6 +2,7 @@
 // (ftire/belt_model.h). The assembly only scatters kernels (ftire/belt_elements.h).
 #include "ftire/belt_model.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -63,6 +64,31 @@ std::string check_rotational(const std::string& name, const DistributedRotationa
   return {};
 }
 
+std::string check_flange(const DistributedFlange& f, double radius) {
+  for (const auto& [field, value] :
+       {std::pair<const char*, double>{"engage_radius", f.engage_radius},
+        {"stiffness", f.stiffness},
+        {"stiffness_quadratic", f.stiffness_quadratic},
+        {"damping", f.damping}})
+    if (auto m = check_non_negative(std::string("flange.") + field, value); !m.empty()) return m;
+  if (!f.enabled()) {
+    // a stiffness without the radius would be dropped silently
+    if (f.stiffness > 0.0 || f.stiffness_quadratic > 0.0 || f.damping > 0.0)
+      return "flange.engage_radius must be > 0 where a flange stiffness or damping is given";
+    return {};
+  }
+  if (!(f.engage_radius < radius)) {
+    std::ostringstream s;
+    s << "flange.engage_radius must be < radius " << radius
+      << " (open in the reference configuration), found " << f.engage_radius;
+    return s.str();
+  }
+  if (!(f.stiffness > 0.0 || f.stiffness_quadratic > 0.0))
+    return "flange.stiffness or flange.stiffness_quadratic must be > 0 where flange.engage_radius "
+           "is given";
+  return {};
+}
+
 std::string check_coupling(const std::string& name, const BeltCoupling& c) {
   if (auto m = check_non_negative(name + ".stiffness", c.stiffness); !m.empty()) return m;
   return check_non_negative(name + ".pressure_sensitivity", c.pressure_sensitivity);
@@ -92,6 +118,9 @@ RimElementLaw per_node(const DistributedRotationalElement& e, double arc, double
 
 // scatter helpers: global DOF index of local coordinate k of node i
 int dof(int i, int k) { return kBeltDofPerNode * i + k; }
+
+// e_t(theta) = (cos theta, 0, -sin theta), the axis of the torsion DOF beta
+Vector3d tangent(double theta) { return {std::cos(theta), 0.0, -std::sin(theta)}; }
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
@@ -127,6 +156,7 @@ std::string BeltParameters::Validate() const {
   if (auto m = check_rotational("torsion_to_rim", torsion_to_rim); !m.empty()) return m;
   if (auto m = check_rotational("lateral_bending_to_rim", lateral_bending_to_rim); !m.empty())
     return m;
+  if (auto m = check_flange(flange, radius); !m.empty()) return m;
   if (auto m = check_coupling("extension", extension); !m.empty()) return m;
   if (auto m = check_coupling("in_plane_bending", in_plane_bending); !m.empty()) return m;
   if (auto m = check_coupling("out_of_plane_bending", out_of_plane_bending); !m.empty()) return m;
@@ -178,6 +208,12 @@ RimElementLaw BeltModel::torsion_law(double p) const {
 RimElementLaw BeltModel::bending_law(double p) const {
   return per_node(parameters_.lateral_bending_to_rim, arc_length_, p,
                   parameters_.reference_pressure);
+}
+
+FlangeLaw BeltModel::flange_law() const {
+  const DistributedFlange& f = parameters_.flange;
+  return {f.engage_radius, arc_length_ * f.stiffness, arc_length_ * f.stiffness_quadratic,
+          arc_length_ * f.damping};
 }
 
 double BeltModel::pretension(double p) const {
@@ -233,6 +269,8 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
   out.force = Eigen::VectorXd::Zero(ndof);
   out.rim.resize(previous.rim.size());
   out.energy = BeltEnergy{};
+  out.rim_force.setZero();
+  out.rim_moment.setZero();
   Triplets tk, tc;
   if (with_jacobians) {
     tk.reserve(static_cast<std::size_t>(n) * 330);
@@ -255,6 +293,17 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
   const double omega_y = c.rim.angular_velocity.y();
   const Eigen::Vector4d a_out = out_of_plane_bending_measure(l0, r);
   const Eigen::Vector4d a_tor = torsion_coupling_measure(l0, r);
+  const bool flange = model.parameters().flange.enabled();
+  const FlangeLaw flange_law = model.flange_law();
+  const double width = model.parameters().width;
+
+  // The rim reaction, by Newton's third law: an element written in the rim frame that puts
+  // the force f on a node at p and the generalized force f_beta on its torsion DOF (a moment
+  // f_beta e_t(theta)) puts -f and -(p x f + f_beta e_t) on the rim.
+  const auto react = [&](const Vector3d& at, const Vector3d& f, double f_beta, double theta) {
+    out.rim_force -= f;
+    out.rim_moment -= at.cross(f) + f_beta * tangent(theta);
+  };
 
   const auto pos = [&](const Eigen::VectorXd& x, int i) -> Vector3d {
     return x.segment<3>(dof(i, 0));
@@ -272,6 +321,7 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
       const NodeRimResult nr = node_rim_element(laws[d], dirs[d], theta, r, previous.rim[e],
                                                 pi_prev, pi, vi, time_step);
       out.force.segment<3>(ti[0]) += nr.force;
+      react(pi, nr.force, 0.0, theta);
       out.rim[e] = nr.scalar.state;
       out.energy.elastic += nr.scalar.energy;
       if (with_jacobians) {
@@ -287,11 +337,38 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
                                                  previous.rim[e], previous.position(k), q(k),
                                                  v(k), time_step);
       out.force(k) -= st.force;
+      // torsion: a moment about e_t on the rim; lateral bending: none (kappa has zero mean)
+      if (d == 3) react(pi, Vector3d::Zero(), -st.force, theta);
       out.rim[e] = st.state;
       out.energy.elastic += st.energy;
       if (with_jacobians) {
         tk.emplace_back(k, k, -st.dforce_dd);
         tc.emplace_back(k, k, -st.dforce_drate);
+      }
+    }
+
+    // flange springs, one per side, on (x, z, beta, kappa); their blocks are stored also while
+    // both are open so that the Jacobian pattern does not depend on the state
+    if (flange) {
+      const int fi[4] = {dof(i, kBeltX), dof(i, kBeltZ), dof(i, kBeltTorsion),
+                         dof(i, kBeltBending)};
+      Eigen::Vector4d u, ud;
+      for (int a = 0; a < 4; ++a) {
+        u(a) = q(fi[a]);
+        ud(a) = v(fi[a]);
+      }
+      Eigen::Matrix4d jk = Eigen::Matrix4d::Zero(), jc = Eigen::Matrix4d::Zero();
+      for (const double side : {1.0, -1.0}) {
+        const FlangeResult fl = flange_spring(flange_law, side, width, u, ud);
+        for (int a = 0; a < 4; ++a) out.force(fi[a]) += fl.force_u(a);
+        out.energy.elastic += fl.energy;
+        react(pi, Vector3d(fl.force_u(0), 0.0, fl.force_u(1)), fl.force_u(2), theta);
+        jk += fl.dforce_du;
+        jc += fl.dforce_dv;
+      }
+      if (with_jacobians) {
+        add_block(tk, fi, 4, fi, 4, jk);
+        add_block(tc, fi, 4, fi, 4, jc);
       }
     }
 
@@ -322,6 +399,12 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
       const PairResult ext = belt_extension(pi, pj, t0, k_ext, l0);
       const PairResult pr = pressure_segment(pi, pj, pb);
       for (int a = 0; a < 6; ++a) out.force(idx[a]) += ext.force(a) + pr.force(a);
+      // extension is a central force: no reaction. The pressure load of the closed belt has
+      // no resultant; its couple, sum p x f of f_i = p b/2 (-z_j, 0, x_j),
+      // f_j = p b/2 (z_i, 0, -x_i), is p b/2 (y_i x_j - y_j x_i, 0, y_i z_j - y_j z_i)
+      out.rim_moment -= 0.5 * pb *
+                        Vector3d(pi.y() * pj.x() - pj.y() * pi.x(), 0.0,
+                                 pi.y() * pj.z() - pj.y() * pi.z());
       out.energy.elastic += ext.energy;
       out.energy.pressure += pr.energy;
       if (with_jacobians) {
@@ -334,6 +417,11 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
       for (int a = 0; a < 4; ++a) u(a) = q(ti4[a]);
       const LinearSpringResult<4> tor = linear_measure_spring<4>(a_tor, u, k_tor);
       for (int a = 0; a < 4; ++a) out.force(ti4[a]) += tor.force(a);
+      // torsion coupling and both bendings measure the belt in the rim frame (y and beta
+      // relative to the rim, projection on its wheel plane): they have no resultant, but a
+      // couple of second order in the deformation, and its counterpart is on the rim
+      react(pi, Vector3d(0.0, tor.force(2), 0.0), tor.force(0), theta);
+      react(pj, Vector3d(0.0, tor.force(3), 0.0), tor.force(1), model.node_angle(ip));
       out.energy.elastic += tor.energy;
       if (with_jacobians) add_block(tk, ti4, 4, ti4, 4, tor.jacobian);
     }
@@ -342,9 +430,12 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
     {
       const int idx[9] = {dof(im, 0), dof(im, 1), dof(im, 2), dof(i, 0),  dof(i, 1),
                           dof(i, 2),  dof(ip, 0), dof(ip, 1), dof(ip, 2)};
-      const TripleResult bend =
-          in_plane_bending(pos(q, im), pi, pos(q, ip), k_in, model.angle_step());
+      const Vector3d pm = pos(q, im), pp = pos(q, ip);
+      const TripleResult bend = in_plane_bending(pm, pi, pp, k_in, model.angle_step());
       for (int a = 0; a < 9; ++a) out.force(idx[a]) += bend.force(a);
+      react(pm, bend.force.segment<3>(0), 0.0, 0.0);
+      react(pi, bend.force.segment<3>(3), 0.0, 0.0);
+      react(pp, bend.force.segment<3>(6), 0.0, 0.0);
       out.energy.elastic += bend.energy;
       if (with_jacobians) add_block(tk, idx, 9, idx, 9, bend.jacobian);
 
@@ -353,6 +444,9 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
       for (int a = 0; a < 4; ++a) u(a) = q(oi[a]);
       const LinearSpringResult<4> ob = linear_measure_spring<4>(a_out, u, k_out);
       for (int a = 0; a < 4; ++a) out.force(oi[a]) += ob.force(a);
+      react(pm, Vector3d(0.0, ob.force(0), 0.0), 0.0, 0.0);
+      react(pi, Vector3d(0.0, ob.force(1), 0.0), ob.force(3), theta);
+      react(pp, Vector3d(0.0, ob.force(2), 0.0), 0.0, 0.0);
       out.energy.elastic += ob.energy;
       if (with_jacobians) add_block(tk, oi, 4, oi, 4, ob.jacobian);
     }

@@ -90,6 +90,22 @@ std::vector<Entry> make_entries() {
         [m](BeltParameters& p) -> double& { return (p.*m).pressure_sensitivity; });
   }
 
+  // flange springs: absent radius = no flange springs (BeltParameters::Validate rejects a
+  // stiffness without it)
+  add("belt_flange_engage_radius_m", "m", false, "none: no flange springs",
+      "radius r_e at which the side wall squeezed between belt edge and rim flange starts to "
+      "carry load (flange radius plus compressed side-wall thickness), < belt_radius_m",
+      Range::kPositive, [](BeltParameters& p) -> double& { return p.flange.engage_radius; });
+  add("belt_flange_stiffness_n_m2", "N/m^2", false, "0",
+      "flange spring k per flange per metre of circumference: force k (-g) + k2 g^2 at gap g < 0",
+      Range::kNonNegative, [](BeltParameters& p) -> double& { return p.flange.stiffness; });
+  add("belt_flange_stiffness_quadratic_n_m3", "N/m^3", false, "0",
+      "progressive term k2 of the flange springs", Range::kNonNegative,
+      [](BeltParameters& p) -> double& { return p.flange.stiffness_quadratic; });
+  add("belt_flange_damping_n_s_m2", "N s/m^2", false, "0",
+      "flange damper c, acting only while engaged", Range::kNonNegative,
+      [](BeltParameters& p) -> double& { return p.flange.damping; });
+
   const std::tuple<const char*, const char*, const char*, BeltCoupling BeltParameters::*> cps[] =
       {{"extension", "n", "N", &BeltParameters::extension},
        {"in_plane_bending", "n_m2", "N m^2", &BeltParameters::in_plane_bending},

@@ -103,6 +103,47 @@ NodeRimResult node_rim_element(const RimElementLaw& law, RimDirection direction,
                                const Eigen::Vector3d& p_prev, const Eigen::Vector3d& p,
                                const Eigen::Vector3d& v, double time_step);
 
+/// Unilateral rim-flange spring of one node on one flange (DESIGN.md section 6): when the belt
+/// is pushed onto the rim (pot-hole, kerb, misuse), the side wall folds between the belt edge
+/// and the rim flange and, squeezed, carries a stiff and progressive load. Side s = +1 is the
+/// left (+y) flange, s = -1 the right one. For small cross-section rotations (belt_model.h's
+/// DOF: beta > 0 lifts the +y edge, w(+-b/2) = kappa b/6) the belt edge at eta = s b/2 is at
+/// the radius
+///   r_s = rho + s (b/2) beta + kappa b/6,   rho = sqrt(x^2 + z^2),
+/// and the gap to the flange is g = r_s - r_e, r_e the radius at which the folded side wall
+/// starts to carry load. With g_dot = dg/du . u_dot, the force pushing the edge outwards is
+///   F = k (-g) + k2 g^2 - c g_dot   while g < 0, clipped at F >= 0 (the flange cannot pull),
+///   F = 0                           for g >= 0,
+/// and the spring energy E = k g^2/2 - k2 g^3/3 for g < 0 (the damper stores none).
+/// Smoothness at g = 0: the force is continuous, its slope jumps from 0 to k (C1 only when
+/// k = 0, a purely quadratic law); a damper c > 0 makes the force jump by c |g_dot| at impact.
+struct FlangeLaw {
+  double engage_radius = 0.0;        ///< r_e [m] > 0
+  double stiffness = 0.0;            ///< k [N/m] >= 0
+  double stiffness_quadratic = 0.0;  ///< k2 [N/m^2] >= 0 (progressive)
+  double damping = 0.0;              ///< c [N s/m] >= 0, only while engaged
+};
+
+/// A flange spring on the local coordinates u = (x, z, beta, kappa) of one node
+/// [m, m, rad, rad]; the node's y does not enter (the gap is radial).
+struct FlangeResult {
+  double gap = 0.0;     ///< g [m], engaged when < 0
+  double force = 0.0;   ///< F [N] >= 0 between belt edge and flange
+  double energy = 0.0;  ///< E [J] of the spring
+  Eigen::Vector4d gradient = Eigen::Vector4d::Zero();  ///< dg/du = (x/rho, z/rho, s b/2, b/6)
+  Eigen::Vector4d force_u = Eigen::Vector4d::Zero();   ///< f = F dg/du [N, N, N m, N m] on u
+  Eigen::Matrix4d dforce_du = Eigen::Matrix4d::Zero();  ///< df/du
+  Eigen::Matrix4d dforce_dv = Eigen::Matrix4d::Zero();  ///< df/du_dot
+};
+
+/// The flange spring `law` on side s = +-1 of a belt of width b [m] at u with rate u_dot.
+/// With G = dg/du, H = d2g/du2 (the rho Hessian (I - n n^T)/rho in (x, z), n = (x, z)/rho) and,
+/// while engaged and not clipped, F_g = dF/dg = -k + 2 k2 g:
+///   f = F G,  df/du = G (F_g G - c H u_dot)^T + F H,  df/du_dot = -c G G^T;
+/// disengaged or clipped, f = 0 and both derivatives are zero.
+FlangeResult flange_spring(const FlangeLaw& law, double side, double width,
+                           const Eigen::Vector4d& u, const Eigen::Vector4d& u_dot);
+
 /// A two-node element on positions (p_i, p_j).
 struct PairResult {
   double energy = 0.0;                                                ///< [J]

@@ -52,6 +52,19 @@ struct BeltStepSummary {
   std::string BriefReport() const;
 };
 
+/// An external load linearized about (q_p, v_p), e.g. the tread contact forces the contact
+/// processor evaluated at the predicted state (DESIGN.md section 6, "Integration"):
+///   f_ext(q, v) = force + stiffness (q - position) + damping (v - velocity).
+/// Its Jacobian enters the step Jacobian; the pattern of `stiffness` and `damping` must lie within
+/// the pattern given to BeltIntegrator::set_load_pattern().
+struct LinearizedLoad {
+  Eigen::VectorXd force;     ///< [N, N m] at (q_p, v_p)
+  Eigen::VectorXd position;  ///< q_p [m, rad]
+  Eigen::VectorXd velocity;  ///< v_p [m/s, rad/s]
+  Eigen::SparseMatrix<double> stiffness;  ///< d f_ext / d q (empty: none)
+  Eigen::SparseMatrix<double> damping;    ///< d f_ext / d q_dot (empty: none)
+};
+
 /// Integrates one belt. Holds the last force f0 and the LU workspace; step() continues from
 /// the state it last initialized or produced.
 class BeltIntegrator {
@@ -65,12 +78,22 @@ class BeltIntegrator {
   /// Starts from `state` (positions, velocities, internal states): evaluates f0 under
   /// `conditions` (internal states frozen) and sets the consistent acceleration M a0 = f0.
   void initialize(BeltState& state, const BeltConditions& conditions);
+  /// The same with an extra generalized force on the belt at `state` (e.g. the contact forces).
+  void initialize(BeltState& state, const BeltConditions& conditions,
+                  const Eigen::VectorXd& extra_force);
+
+  /// Declares the largest pattern a LinearizedLoad's matrices may have (any values; only the
+  /// pattern counts). Call before the first step; it fixes the LU's symbolic analysis.
+  void set_load_pattern(const Eigen::SparseMatrix<double>& pattern);
 
   /// Advances `state` by h [s] > 0 to the conditions at the end of the step. On failure the
   /// state is left as it was.
   BeltStepSummary step(BeltState& state, const BeltConditions& conditions_at_end, double h);
+  /// The same with the linearized external load `load` (nullptr: none) added to the belt forces.
+  BeltStepSummary step(BeltState& state, const BeltConditions& conditions_at_end, double h,
+                       const LinearizedLoad* load);
 
-  /// The force f of the last accepted state [N, N m].
+  /// The force f of the last accepted state [N, N m] (with the external load, if any).
   const Eigen::VectorXd& force() const { return f0_; }
   const BeltForces& last_evaluation() const { return eval_; }
 

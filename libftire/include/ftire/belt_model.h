@@ -58,6 +58,22 @@ struct DistributedRotationalElement {
   double pressure_sensitivity = 0.0;  ///< k_p [-]
 };
 
+/// The unilateral rim-flange springs per metre of circumference, one on each flange
+/// (belt_elements.h, FlangeLaw: gap g = rho + s (b/2) beta + kappa b/6 - r_e, force
+/// k' (-g) + k2' g^2 - c' g_dot while g < 0). Per node they are multiplied by the arc length
+/// R 2 pi / N. They do not depend on pressure: what they model is the side wall folded and
+/// squeezed between belt edge and flange, a compressed rubber-and-cord pack, not a
+/// membrane held taut by the inflation pressure.
+struct DistributedFlange {
+  /// r_e [m]: radius at which the squeezed side wall starts to carry load (flange radius plus
+  /// the compressed side-wall thickness); 0 = no flange springs, else in (0, R)
+  double engage_radius = 0.0;
+  double stiffness = 0.0;            ///< k' [N/m^2] >= 0
+  double stiffness_quadratic = 0.0;  ///< k2' [N/m^3] >= 0, progressive term
+  double damping = 0.0;              ///< c' [N s/m^2] >= 0, only while engaged
+  bool enabled() const { return engage_radius > 0.0; }
+};
+
 /// A stiffness between neighbouring nodes with its pressure sensitivity.
 struct BeltCoupling {
   double stiffness = 0.0;  ///< at p_ref; unit at the field that holds it
@@ -77,6 +93,7 @@ struct BeltParameters {
   DistributedRimElement lateral;     ///< node-rim, along e_y
   DistributedRotationalElement torsion_to_rim;          ///< on beta
   DistributedRotationalElement lateral_bending_to_rim;  ///< on kappa
+  DistributedFlange flange;  ///< unilateral rim-flange springs (off by default)
 
   BeltCoupling extension;             ///< EA [N], belt extension (plus pre-tension p b R)
   BeltCoupling in_plane_bending;      ///< EI [N m^2], bending in the wheel plane
@@ -124,6 +141,9 @@ class BeltModel {
   RimElementLaw rim_law(RimDirection direction, double pressure) const;
   RimElementLaw torsion_law(double pressure) const;  ///< on beta, per node
   RimElementLaw bending_law(double pressure) const;  ///< on kappa, per node
+  /// Per-node law of the flange springs (pressure independent); meaningful where
+  /// parameters().flange.enabled().
+  FlangeLaw flange_law() const;
   /// Belt pre-tension T(p) = p b R cos(Delta/2) [N]: the tension that balances the pressure
   /// load p b R sin(Delta) of a node of the regular N-gon (p b R in the continuum).
   double pretension(double pressure) const;
@@ -156,7 +176,7 @@ BeltState reference_state(const BeltModel& model);
 
 /// Energies of an evaluation [J].
 struct BeltEnergy {
-  double elastic = 0.0;      ///< springs of every element (incl. Maxwell and friction springs)
+  double elastic = 0.0;      ///< springs of every element (incl. Maxwell, friction, flange springs)
   double pressure = 0.0;     ///< -p b A, A the enclosed area in the wheel plane
   double centrifugal = 0.0;  ///< centrifugal potential of nodes and cross-sections
   double potential() const { return elastic + pressure + centrifugal; }
@@ -167,6 +187,29 @@ struct BeltForces {
   /// f [N, N m]: generalized force on every DOF from all elements, pressure, rim-frame
   /// inertia (without -M q_ddot) and the external force
   Eigen::VectorXd force;
+  /// [N] force the tire exerts on the rim, in the rim frame: minus the net force of the
+  /// structure's elements on the belt. Only the node-rim elements and the flange springs have
+  /// one (the other elements and the pressure load on the closed belt have no resultant);
+  /// the belt's inertia forces and the external force are not part of it.
+  Eigen::Vector3d rim_force = Eigen::Vector3d::Zero();
+  /// [N m] moment about the rim centre of the same loads, in the rim frame. A generalized
+  /// force f_beta on a torsion DOF is a moment f_beta e_t(theta_i) on the belt, and p x f the
+  /// moment of a force f on a node at p. Contributions:
+  ///  * node-rim elements (radial, tangential, lateral) and flange springs: -(p x f) and
+  ///    -f_beta e_t of their loads on the node (a flange force at the belt edge s b/2 has the
+  ///    lever s b/2 e_y; that part is its f_beta = F s b/2);
+  ///  * torsion to the rim: -f_beta e_t;
+  ///  * lateral bending to the rim (and the flange's force on kappa): none, kappa is a shape
+  ///    coordinate of zero mean, self-equilibrated across the section;
+  ///  * the pressure load: its couple when the belt leaves the wheel plane (it acts in the
+  ///    rim's wheel plane; the enclosed air closes the loop on the rim);
+  ///  * in-plane and out-of-plane bending and torsion coupling: the couple of second order in
+  ///    the deformation that they exert because they measure the belt's shape in the rim
+  ///    frame (projection on the wheel plane; y and beta relative to the rim);
+  ///  * extension: none (a central force between two nodes).
+  /// So at a static equilibrium with the rim at rest, rim_force and rim_moment are exactly the
+  /// resultant and moment of the external load.
+  Eigen::Vector3d rim_moment = Eigen::Vector3d::Zero();
   Eigen::SparseMatrix<double> stiffness;  ///< df/dq [N/m ...], cyclic band (when requested)
   Eigen::SparseMatrix<double> damping;    ///< df/dq_dot [N s/m ...] (when requested)
   std::vector<RimElementState> rim;       ///< internal states at the end of the step
@@ -176,7 +219,9 @@ struct BeltForces {
 /// Assembles the generalized forces at (q, v) for the step from `previous` (its positions and
 /// internal states feed the Maxwell and friction updates; time_step as in rim_element_step:
 /// 0 frozen, +infinity relaxed). Jacobians only when `with_jacobians`; their sparsity pattern
-/// is the same at every call (all entries of every element are stored, zeros included).
+/// is the same at every call for a model (all entries of every element are stored, zeros
+/// included: the flange springs' (x, z, beta, kappa) blocks also while they are open). The
+/// rim reaction (rim_force, rim_moment) is evaluated at every call.
 void evaluate_belt(const BeltModel& model, const BeltConditions& conditions,
                    const BeltState& previous, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                    double time_step, bool with_jacobians, BeltForces& out);

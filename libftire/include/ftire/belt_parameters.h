@@ -28,7 +28,8 @@ const std::vector<BeltParameterName>& belt_parameter_names();
 
 /// Reads the belt parameters from `file.preprocessed` (node count from
 /// discretization.belt_segments; belt mass defaults to mass.total * mass.belt_fraction, the
-/// reference pressure to operating.nominal_pressure). Throws InputError (file `label`, key path
+/// reference pressure to operating.nominal_pressure; flange springs only where
+/// belt_flange_engage_radius_m is given). Throws InputError (file `label`, key path
 /// preprocessed.internal.<name>) when the internal data is missing, a required name is absent,
 /// a `belt_` name is unknown, a value is not one number or is out of range, or the whole set
 /// fails BeltParameters::Validate().
