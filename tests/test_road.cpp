@@ -436,9 +436,9 @@ TEST(RoadFile, ChecksTheRulesWhereTheValueStands) {
   e = error_of("type: cleat\nwidth: 20 mm\nheight: 20 mm\nedge: 2 mm\n");
   EXPECT_EQ(e.key_path(), "edge");
   EXPECT_TRUE(contains(e.what(), "rect cleat")) << e.what();
-  e = error_of("type: sine\n");
+  e = error_of("type: oval\n");
   EXPECT_EQ(e.key_path(), "type");
-  EXPECT_TRUE(contains(e.what(), "one of flat, cleat")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "one of flat, cleat, plank, pothole, sine, step, drum, four_post, grid")) << e.what();
   e = error_of("type: flat\nwidth: 20 mm\n");
   EXPECT_EQ(e.key_path(), "width");
   e = error_of("type: cleat\nheight: 20 mm\n");

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "ftire/error.h"
@@ -359,17 +361,88 @@ class SpecParser {
 
 // --- the road YAML file --------------------------------------------------------------------
 
+const std::vector<std::string>& road_types() {
+  static const std::vector<std::string> kTypes{"flat", "cleat", "plank", "pothole", "sine",
+                                               "step", "drum", "four_post", "grid"};
+  return kTypes;
+}
+
+// the keys each road type allows, in the order the docs list them
+const std::vector<std::string>& road_keys(const std::string& type) {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> kKeys{
+      {"flat", {"height", "friction_scale"}},
+      {"cleat", {"width", "height", "profile", "edge", "angle", "x", "y", "length", "friction_scale"}},
+      {"plank", {"height", "length", "ramp", "x", "y", "angle", "friction_scale"}},
+      {"pothole", {"depth", "length", "width", "x", "y", "chamfer", "friction_scale"}},
+      {"sine", {"amplitude", "wavelength", "x", "waves", "wavelength_y", "y", "friction_scale"}},
+      {"step", {"height", "x", "ramp", "friction_scale"}},
+      {"drum", {"radius", "surface_speed", "x", "cleats", "friction_scale"}},
+      {"four_post", {"amplitude", "frequency", "offset", "phase", "table", "friction_scale"}},
+      {"grid", {"file", "outside", "friction_scale"}}};
+  for (const auto& [t, keys] : kKeys)
+    if (t == type) return keys;
+  assert(false);
+  return kKeys.front().second;
+}
+
+CleatProfile read_profile(const YamlValue& v) {
+  const std::string p = v.choice({"rect", "trapezoid", "round"});
+  return p == "rect" ? CleatProfile::kRect : p == "trapezoid" ? CleatProfile::kTrapezoid : CleatProfile::kRound;
+}
+
+// reads the values of one road map and remembers where each stands, so that a broken rule
+// (a RoadSpecIssue, whose field is the value's key path) is reported at its value
+class RoadKeys {
+ public:
+  RoadKeys(YamlMap& map, const YamlValue& root) : map_(map), root_(root) {}
+
+  std::optional<YamlValue> get(const std::string& key) { return keep(map_.optional(key)); }
+  YamlValue need(const std::string& key) { return *keep(map_.required(key)); }
+  std::optional<YamlValue> keep(std::optional<YamlValue> v) {
+    if (v) at_.insert_or_assign(v->key_path(), *v);
+    return v;
+  }
+
+  // an optional quantity into `out` (which keeps its default when the key is absent)
+  void read(const std::string& key, Dimension d, double* out) {
+    if (auto v = get(key)) *out = v->quantity(d);
+  }
+  double required(const std::string& key, Dimension d) { return need(key).quantity(d); }
+
+  [[noreturn]] void fail(const RoadSpecIssue& issue) const {
+    const auto it = at_.find(issue.field);
+    if (it != at_.end()) it->second.fail(issue.expected, it->second.describe());
+    // a rule broken by a default: report it at the road's map
+    throw InputError(root_.where(), issue.field, issue.expected, issue.found);
+  }
+  void check(const std::optional<RoadSpecIssue>& issue) const {
+    if (issue) fail(*issue);
+  }
+
+ private:
+  YamlMap& map_;
+  const YamlValue& root_;
+  std::map<std::string, YamlValue> at_;
+};
+
+// a grid's `file:` relative to the road file's folder, made absolute so that the spec names the
+// same file from wherever it is used or written again
+std::string resolve_next_to(const std::string& file, const std::string& road_file) {
+  namespace fs = std::filesystem;
+  fs::path p(file);
+  if (p.is_relative()) p = fs::path(road_file).parent_path() / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
 RoadSpec read_road_value(const YamlValue& root) {
-  if (!root.is_map()) root.fail("a road: a map with 'type: flat' or 'type: cleat'");
+  if (!root.is_map())
+    root.fail("a road: a map with 'type:' one of flat, cleat, plank, pothole, sine, step, drum, four_post, grid");
   YamlMap m(root);
-  const std::string type = m.required("type").choice({"flat", "cleat"});
+  const std::string type = m.required("type").choice(road_types());
   // unknown keys first, so that a misspelt required key is reported as misspelt, not missing
-  const std::vector<std::string> keys =
-      type == "flat" ? std::vector<std::string>{"height", "friction_scale"}
-                     : std::vector<std::string>{"width", "height", "profile", "edge", "angle", "x",
-                                                "y", "length", "friction_scale"};
-  for (const auto& k : keys) m.allow(k);
+  for (const auto& k : road_keys(type)) m.allow(k);
   m.finish();
+  RoadKeys keys(m, root);
 
   if (type == "flat") {
     FlatRoadSpec f;
@@ -379,40 +452,278 @@ RoadSpec read_road_value(const YamlValue& root) {
     return f;
   }
 
-  CleatSpec s;
-  const YamlValue width = m.required("width");
-  const YamlValue height = m.required("height");
-  s.cleat.width = width.quantity(Dimension::kLength);
-  s.cleat.height = height.quantity(Dimension::kLength);
-  if (auto v = m.optional("profile")) {
-    const std::string p = v->choice({"rect", "trapezoid", "round"});
-    s.cleat.profile = p == "rect" ? CleatProfile::kRect
-                      : p == "trapezoid" ? CleatProfile::kTrapezoid
-                                         : CleatProfile::kRound;
-  }
-  const std::optional<YamlValue> edge = m.optional("edge");
-  if (edge) s.cleat.edge = edge->quantity(Dimension::kLength);
-  if (auto v = m.optional("angle")) s.angle_rad = v->quantity(Dimension::kAngle);
-  if (auto v = m.optional("x")) s.x_m = v->quantity(Dimension::kLength);
-  if (auto v = m.optional("y")) s.y_m = v->quantity(Dimension::kLength);
-  const std::optional<YamlValue> length = m.optional("length");
-  if (length) s.length_m = length->quantity(Dimension::kLength);
-  const std::optional<YamlValue> friction = m.optional("friction_scale");
-  if (friction) s.friction_scale = friction->quantity(Dimension::kDimensionless);
+  if (type == "cleat") {
+    CleatSpec s;
+    const YamlValue width = m.required("width");
+    const YamlValue height = m.required("height");
+    s.cleat.width = width.quantity(Dimension::kLength);
+    s.cleat.height = height.quantity(Dimension::kLength);
+    if (auto v = m.optional("profile")) s.cleat.profile = read_profile(*v);
+    const std::optional<YamlValue> edge = m.optional("edge");
+    if (edge) s.cleat.edge = edge->quantity(Dimension::kLength);
+    if (auto v = m.optional("angle")) s.angle_rad = v->quantity(Dimension::kAngle);
+    if (auto v = m.optional("x")) s.x_m = v->quantity(Dimension::kLength);
+    if (auto v = m.optional("y")) s.y_m = v->quantity(Dimension::kLength);
+    const std::optional<YamlValue> length = m.optional("length");
+    if (length) s.length_m = length->quantity(Dimension::kLength);
+    const std::optional<YamlValue> friction = m.optional("friction_scale");
+    if (friction) s.friction_scale = friction->quantity(Dimension::kDimensionless);
 
-  if (auto issue = check_cleat_spec(s)) {
-    const std::string& f = issue->field;
-    // the loader's quantities are finite, so only these fields can break a rule here
-    const YamlValue* at = f == "width" ? &width : f == "height" ? &height : &root;
-    if (f == "edge" && edge) at = &*edge;
-    if (f == "length" && length) at = &*length;
-    if (f == "friction" && friction) at = &*friction;
-    at->fail(issue->expected, at->describe());
+    if (auto issue = check_cleat_spec(s)) {
+      const std::string& f = issue->field;
+      // the loader's quantities are finite, so only these fields can break a rule here
+      const YamlValue* at = f == "width" ? &width : f == "height" ? &height : &root;
+      if (f == "edge" && edge) at = &*edge;
+      if (f == "length" && length) at = &*length;
+      if (f == "friction" && friction) at = &*friction;
+      at->fail(issue->expected, at->describe());
+    }
+    if (edge && s.cleat.profile == CleatProfile::kRect && s.cleat.edge > 0.0)
+      edge->fail("an edge only with profile trapezoid (chamfer width) or round (radius)",
+                 "an edge on a rect cleat, which has sharp edges");
+    return s;
   }
-  if (edge && s.cleat.profile == CleatProfile::kRect && s.cleat.edge > 0.0)
-    edge->fail("an edge only with profile trapezoid (chamfer width) or round (radius)",
-               "an edge on a rect cleat, which has sharp edges");
+
+  if (type == "plank") {
+    PlankSpec s;
+    s.height_m = keys.required("height", Dimension::kLength);
+    s.length_m = keys.required("length", Dimension::kLength);
+    keys.read("ramp", Dimension::kLength, &s.ramp_m);
+    keys.read("x", Dimension::kLength, &s.x_m);
+    keys.read("y", Dimension::kLength, &s.y_m);
+    keys.read("angle", Dimension::kAngle, &s.angle_rad);
+    keys.read("friction_scale", Dimension::kDimensionless, &s.friction_scale);
+    keys.check(check_plank_spec(s));
+    return s;
+  }
+
+  if (type == "pothole") {
+    PotholeSpec s;
+    s.depth_m = keys.required("depth", Dimension::kLength);
+    s.length_m = keys.required("length", Dimension::kLength);
+    s.width_m = keys.required("width", Dimension::kLength);
+    keys.read("x", Dimension::kLength, &s.x_m);
+    keys.read("y", Dimension::kLength, &s.y_m);
+    keys.read("chamfer", Dimension::kLength, &s.chamfer_m);
+    keys.read("friction_scale", Dimension::kDimensionless, &s.friction_scale);
+    keys.check(check_pothole_spec(s));
+    return s;
+  }
+
+  if (type == "sine") {
+    SineSpec s;
+    s.amplitude_m = keys.required("amplitude", Dimension::kLength);
+    s.wavelength_m = keys.required("wavelength", Dimension::kLength);
+    keys.read("x", Dimension::kLength, &s.x_m);
+    if (auto v = keys.get("waves")) s.waves = v->number();
+    if (auto v = keys.get("wavelength_y")) s.wavelength_y_m = v->quantity(Dimension::kLength);
+    keys.read("y", Dimension::kLength, &s.y_m);
+    keys.read("friction_scale", Dimension::kDimensionless, &s.friction_scale);
+    keys.check(check_sine_spec(s));
+    return s;
+  }
+
+  if (type == "step") {
+    StepSpec s;
+    s.height_m = keys.required("height", Dimension::kLength);
+    keys.read("x", Dimension::kLength, &s.x_m);
+    keys.read("ramp", Dimension::kLength, &s.ramp_m);
+    keys.read("friction_scale", Dimension::kDimensionless, &s.friction_scale);
+    keys.check(check_step_spec(s));
+    return s;
+  }
+
+  if (type == "drum") {
+    DrumSpec s;
+    s.radius_m = keys.required("radius", Dimension::kLength);
+    s.surface_speed_mps = keys.required("surface_speed", Dimension::kSpeed);
+    keys.read("x", Dimension::kLength, &s.x_m);
+    keys.read("friction_scale", Dimension::kDimensionless, &s.friction_scale);
+    if (auto list = keys.get("cleats")) {
+      for (const YamlValue& item : list->items()) {
+        if (!item.is_map()) item.fail("a drum cleat: a map with width, height, [profile, edge, angle]");
+        YamlMap cm(item);
+        for (const char* k : {"width", "height", "profile", "edge", "angle"}) cm.allow(k);
+        cm.finish();
+        DrumCleat c;
+        c.cleat.width = keys.keep(cm.required("width"))->quantity(Dimension::kLength);
+        c.cleat.height = keys.keep(cm.required("height"))->quantity(Dimension::kLength);
+        if (auto v = cm.optional("profile")) c.cleat.profile = read_profile(*v);
+        const std::optional<YamlValue> edge = keys.keep(cm.optional("edge"));
+        if (edge) c.cleat.edge = edge->quantity(Dimension::kLength);
+        if (auto v = keys.keep(cm.optional("angle"))) c.angle_rad = v->quantity(Dimension::kAngle);
+        if (edge && c.cleat.profile == CleatProfile::kRect && c.cleat.edge > 0.0)
+          edge->fail("an edge only with profile trapezoid (chamfer width) or round (radius)",
+                     "an edge on a rect cleat, which has sharp edges");
+        s.cleats.push_back(c);
+      }
+    }
+    keys.check(check_drum_spec(s));
+    return s;
+  }
+
+  if (type == "four_post") {
+    FourPostSpec s;
+    if (auto table = keys.get("table")) {
+      s.motion = PlateMotion::kTable;
+      for (const char* k : {"amplitude", "frequency", "offset", "phase"})
+        if (auto v = m.optional(k))
+          v->fail("either a table or a sine (amplitude, frequency, offset, phase), not both",
+                  "'" + std::string(k) + "' next to 'table'");
+      for (const YamlValue& row : table->items()) {
+        keys.keep(row);
+        const std::vector<YamlValue> cells = row.is_sequence() ? row.items() : std::vector<YamlValue>{};
+        if (cells.size() != 2) row.fail("a row [t, z]: a time and a plate height");
+        s.time_s.push_back(cells[0].quantity(Dimension::kTime));
+        s.height_m.push_back(cells[1].quantity(Dimension::kLength));
+      }
+    } else {
+      s.motion = PlateMotion::kSine;
+      s.amplitude_m = keys.required("amplitude", Dimension::kLength);
+      s.frequency_hz = keys.required("frequency", Dimension::kFrequency);
+      keys.read("offset", Dimension::kLength, &s.offset_m);
+      keys.read("phase", Dimension::kAngle, &s.phase_rad);
+    }
+    keys.read("friction_scale", Dimension::kDimensionless, &s.friction_scale);
+    keys.check(check_four_post_spec(s));
+    return s;
+  }
+
+  // grid
+  GridSpec s;
+  const YamlValue file = keys.need("file");
+  if (auto v = keys.get("outside")) s.outside = v->choice({"edge", "zero"}) == "edge" ? GridOutside::kEdge : GridOutside::kZero;
+  keys.read("friction_scale", Dimension::kDimensionless, &s.friction_scale);
+  if (!std::isfinite(s.friction_scale) || !(s.friction_scale >= 0.0))
+    keys.fail(RoadSpecIssue{"friction_scale", "a friction scale >= 0", format_number(s.friction_scale)});
+  s.path = resolve_next_to(file.string(), root.file());
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.path, ec))
+    file.fail("a grid CSV file (relative to the road file's folder)", in_quotes(s.path) + ", which is not a file");
+  s.grid = read_road_grid_csv(s.path);
   return s;
+}
+
+// --- writing road files --------------------------------------------------------------------
+
+const char* profile_name(CleatProfile p) {
+  return p == CleatProfile::kRect ? "rect" : p == CleatProfile::kTrapezoid ? "trapezoid" : "round";
+}
+
+// a YAML single-quoted scalar: quotes inside are doubled
+std::string yaml_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') q.push_back('\'');
+    q.push_back(c);
+  }
+  return q + "'";
+}
+
+class YamlWriter {
+ public:
+  explicit YamlWriter(const std::string& type) { text_ = "# road file (docs/roads.md); plain numbers are SI\ntype: " + type + "\n"; }
+  YamlWriter& number(const char* key, double v) { return line(key, format_number(v)); }
+  YamlWriter& line(const char* key, const std::string& v) {
+    text_ += std::string(key) + ": " + v + "\n";
+    return *this;
+  }
+  std::string text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+std::string write_spec(const FlatRoadSpec& s) {
+  return YamlWriter("flat").number("height", s.height_m).number("friction_scale", s.friction_scale).text();
+}
+
+std::string write_spec(const CleatSpec& s) {
+  YamlWriter w("cleat");
+  w.number("width", s.cleat.width).number("height", s.cleat.height).line("profile", profile_name(s.cleat.profile));
+  if (s.cleat.profile != CleatProfile::kRect) w.number("edge", s.cleat.edge);
+  w.number("angle", s.angle_rad).number("x", s.x_m).number("y", s.y_m);
+  if (s.length_m) w.number("length", *s.length_m);
+  return w.number("friction_scale", s.friction_scale).text();
+}
+
+std::string write_spec(const PlankSpec& s) {
+  return YamlWriter("plank")
+      .number("height", s.height_m)
+      .number("length", s.length_m)
+      .number("ramp", s.ramp_m)
+      .number("x", s.x_m)
+      .number("y", s.y_m)
+      .number("angle", s.angle_rad)
+      .number("friction_scale", s.friction_scale)
+      .text();
+}
+
+std::string write_spec(const PotholeSpec& s) {
+  return YamlWriter("pothole")
+      .number("depth", s.depth_m)
+      .number("length", s.length_m)
+      .number("width", s.width_m)
+      .number("x", s.x_m)
+      .number("y", s.y_m)
+      .number("chamfer", s.chamfer_m)
+      .number("friction_scale", s.friction_scale)
+      .text();
+}
+
+std::string write_spec(const SineSpec& s) {
+  YamlWriter w("sine");
+  w.number("amplitude", s.amplitude_m).number("wavelength", s.wavelength_m).number("x", s.x_m);
+  if (s.waves) w.number("waves", *s.waves);
+  if (s.wavelength_y_m) w.number("wavelength_y", *s.wavelength_y_m);
+  return w.number("y", s.y_m).number("friction_scale", s.friction_scale).text();
+}
+
+std::string write_spec(const StepSpec& s) {
+  return YamlWriter("step")
+      .number("height", s.height_m)
+      .number("x", s.x_m)
+      .number("ramp", s.ramp_m)
+      .number("friction_scale", s.friction_scale)
+      .text();
+}
+
+std::string write_spec(const DrumSpec& s) {
+  YamlWriter w("drum");
+  w.number("radius", s.radius_m).number("surface_speed", s.surface_speed_mps).number("x", s.x_m);
+  if (!s.cleats.empty()) {
+    std::string list;
+    for (const DrumCleat& c : s.cleats) {
+      list += "\n  - {width: " + format_number(c.cleat.width) + ", height: " + format_number(c.cleat.height) +
+              ", profile: " + profile_name(c.cleat.profile);
+      if (c.cleat.profile != CleatProfile::kRect) list += ", edge: " + format_number(c.cleat.edge);
+      list += ", angle: " + format_number(c.angle_rad) + "}";
+    }
+    w.line("cleats", list);
+  }
+  return w.number("friction_scale", s.friction_scale).text();
+}
+
+std::string write_spec(const FourPostSpec& s) {
+  YamlWriter w("four_post");
+  if (s.motion == PlateMotion::kSine) {
+    w.number("amplitude", s.amplitude_m).number("frequency", s.frequency_hz).number("offset", s.offset_m);
+    w.number("phase", s.phase_rad);
+  } else {
+    std::string rows;
+    for (std::size_t i = 0; i < s.time_s.size(); ++i)
+      rows += "\n  - [" + format_number(s.time_s[i]) + ", " + format_number(s.height_m[i]) + "]";
+    w.line("table", rows);
+  }
+  return w.number("friction_scale", s.friction_scale).text();
+}
+
+std::string write_spec(const GridSpec& s) {
+  return YamlWriter("grid")
+      .line("file", yaml_quoted(s.path))
+      .line("outside", s.outside == GridOutside::kEdge ? "edge" : "zero")
+      .number("friction_scale", s.friction_scale)
+      .text();
 }
 
 bool has_yaml_extension(const std::string& text) {
@@ -441,10 +752,31 @@ RoadSpec read_road_spec_or_file(const std::string& text) {
   return parse_cleat_spec(text);
 }
 
+std::string write_road_string(const RoadSpec& spec) {
+  return std::visit([](const auto& s) { return write_spec(s); }, spec);
+}
+
+std::string road_type_name(const RoadSpec& spec) {
+  static_assert(std::variant_size_v<RoadSpec> == 9, "road_types() lists one name per RoadSpec alternative");
+  return road_types()[spec.index()];
+}
+
 std::unique_ptr<Road> make_road(const CleatSpec& spec) { return std::make_unique<CleatRoad>(spec); }
 
 std::unique_ptr<Road> make_road(const FlatRoadSpec& spec) {
   return std::make_unique<FlatRoad>(spec.height_m, spec.friction_scale);
+}
+
+std::unique_ptr<Road> make_road(const PlankSpec& spec) { return std::make_unique<PlankRoad>(spec); }
+std::unique_ptr<Road> make_road(const PotholeSpec& spec) { return std::make_unique<PotholeRoad>(spec); }
+std::unique_ptr<Road> make_road(const SineSpec& spec) { return std::make_unique<SineRoad>(spec); }
+std::unique_ptr<Road> make_road(const StepSpec& spec) { return std::make_unique<StepRoad>(spec); }
+std::unique_ptr<Road> make_road(const DrumSpec& spec) { return std::make_unique<DrumRoad>(spec); }
+std::unique_ptr<Road> make_road(const FourPostSpec& spec) { return std::make_unique<FourPostRoad>(spec); }
+
+std::unique_ptr<Road> make_road(const GridSpec& spec) {
+  RoadGrid grid = spec.grid.x_m.empty() ? read_road_grid_csv(spec.path) : spec.grid;
+  return std::make_unique<GridRoad>(std::move(grid), spec.outside, spec.friction_scale);
 }
 
 std::unique_ptr<Road> make_road(const RoadSpec& spec) {
