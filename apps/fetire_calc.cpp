@@ -42,33 +42,14 @@ using ftire::Json;
 using ftire::format_display;
 
 constexpr double kPaPerBar = 1e5;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string today_utc() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[16];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
-  return buf;
-}
-
-std::string fixed(double x, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  return buf;
-}
-
-// right- or left-aligned text in a column of `width` characters
-std::string pad_left(const std::string& s, size_t width) {
-  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
-}
-std::string pad_right(const std::string& s, size_t width) {
-  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
-}
+using ftire::app::fixed;
+using ftire::app::pad_left;
+using ftire::app::pad_right;
+using ftire::app::parse_option_quantity;
+using ftire::app::parse_pressure;
+using ftire::app::pressure_text;
+using ftire::app::seconds_since;
+using ftire::app::today_utc;
 
 // ---- options shared by the subcommands -----------------------------------------------------------
 
@@ -262,20 +243,6 @@ int run_info(const ftire::app::CommonOptions& common, const DesignOptions& o) {
 
 // ---- quantities on the command line -----------------------------------------------------------------
 
-// a positive quantity of dimension d: an SI number or a unit string ("20 mm", "4000 N", "6 deg")
-double parse_option_quantity(const std::string& option, const std::string& text, ftire::Dimension d,
-                             const std::string& example, bool allow_negative = false) {
-  const ftire::QuantityParse q = ftire::parse_quantity(text, d);
-  if (!q.value_si)
-    throw ftire::InputError(option + ": expected a " + ftire::dimension_name(d) + " (a number in " +
-                            ftire::si_unit(d) + " or e.g. \"" + example + "\"), found '" + text + "' (" + q.error + ")");
-  const double v = *q.value_si;
-  if (!std::isfinite(v) || (allow_negative ? false : !(v > 0.0)))
-    throw ftire::InputError(option + ": expected a " + std::string(ftire::dimension_name(d)) + " > 0, found '" + text +
-                            "'");
-  return v;
-}
-
 // ---- modal --------------------------------------------------------------------------------------
 
 struct ModalCliOptions {
@@ -283,20 +250,6 @@ struct ModalCliOptions {
   int modes = 30;
   std::string vtk_dir;
 };
-
-double parse_pressure(const std::string& text) {
-  const ftire::QuantityParse q = ftire::parse_quantity(text, ftire::Dimension::kPressure);
-  if (!q.value_si)
-    throw ftire::InputError("--pressure: expected a gauge pressure (a number in Pa or e.g. \"2.5 bar\"), found '" +
-                            text + "' (" + q.error + ")");
-  if (!(*q.value_si > 0.0) || !std::isfinite(*q.value_si))
-    throw ftire::InputError("--pressure: expected a gauge pressure > 0, found '" + text + "'");
-  return *q.value_si;
-}
-
-std::string pressure_text(double p_pa) {
-  return format_display(p_pa / kPaPerBar, 4) + " bar (" + format_display(p_pa, 6) + " Pa gauge)";
-}
 
 // the .vtu of one state: the inflated mesh with per-mode arrays (zero for the inflated state,
 // so that every data set of the collection has the same arrays)
@@ -506,7 +459,7 @@ fetire::StaticOptions static_options_from_cli(const StaticCliOptions& so) {
   if (fetire::is_cleat_case(*c)) {
     const ftire::RoadSpec spec = ftire::read_road_spec_or_file(so.cleat.empty() ? kDefaultCleat : so.cleat);
     if (!std::holds_alternative<ftire::CleatSpec>(spec))
-      throw ftire::InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a flat road");
+      throw ftire::InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a road of type " + ftire::road_type_name(spec));
     o.cleat = std::get<ftire::CleatSpec>(spec);
   }
   if (!so.travel.empty()) {
@@ -932,7 +885,7 @@ int run_calc(const ftire::app::CommonOptions& common, const DesignOptions& o, co
   if (!ro.cleat.empty()) {
     const ftire::RoadSpec spec = ftire::read_road_spec_or_file(ro.cleat);
     if (!std::holds_alternative<ftire::CleatSpec>(spec))
-      throw ftire::InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a flat road");
+      throw ftire::InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a road of type " + ftire::road_type_name(spec));
     co.cleat = std::get<ftire::CleatSpec>(spec);
   }
   const Problem p = build_problem(common, o);

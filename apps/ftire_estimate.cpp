@@ -49,14 +49,7 @@ constexpr const char* kSampleRuns =
     "or CSV with a header row: size,mass [kg],nominal_pressure [bar]\n"
     "Exit codes: 0 success, 1 invalid input (nothing written), 2 usage error.";
 
-std::string today_utc() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[16];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
-  return buf;
-}
+using ftire::app::today_utc;
 
 // folders for the outputs; a path that cannot be a folder is invalid input
 void make_parent_folder(const std::string& path) {

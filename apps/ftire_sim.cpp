@@ -6,7 +6,21 @@
 #include <iostream>
 #include <sstream>
 
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+#include <variant>
+
 #include "app.h"
+#include "ftire/atomic_file.h"
+#include "ftire/csv.h"
+#include "ftire/error.h"
+#include "ftire/ftire_model.h"
+#include "ftire/ftire_rigs.h"
+#include "ftire/ftire_static.h"
+#include "ftire/road.h"
 #include "ftire/sha256.h"
 #include "ftire/tire_data.h"
 #include "ftire/tire_size.h"
@@ -120,6 +134,273 @@ int run_size(const std::string& designation, const std::string& json_path) {
   return 0;
 }
 
+
+using ftire::Json;
+using ftire::app::fixed;
+using ftire::app::pad_left;
+using ftire::app::parse_option_quantity;
+using ftire::app::parse_pressure;
+using ftire::app::pressure_text;
+
+// The FTire model of a data file: its internal (preprocessed or hand-set) data is required until
+// preprocessing exists.
+struct LoadedTire {
+  ftire::TireDataFile file;
+  std::unique_ptr<ftire::FTireModel> model;
+};
+
+LoadedTire load_tire(const std::string& path) {
+  LoadedTire t{ftire::load_tire_data_file(path), nullptr};
+  if (!t.file.preprocessed)
+    throw ftire::InputError(ftire::SourceLocation{path, 0, 0}, "preprocessed",
+                            "a second document with the internal data (hand-parameterized until "
+                            "preprocessing exists; see docs/ftire-structure.md)",
+                            "no internal data");
+  t.model = ftire::load_ftire_model(t.file, path);
+  return t;
+}
+
+// ---- static ----------------------------------------------------------------------------------
+
+struct StaticCliOptions {
+  std::string tire, load_case, pressure, deflection, load, camber, cleat, travel, csv, json;
+  int steps = 10;
+  int tangential_steps = 5;
+};
+
+int run_static(const ftire::app::CommonOptions& common, const StaticCliOptions& sc) {
+  const auto c = ftire::parse_static_case(sc.load_case);
+  if (!c)
+    throw ftire::InputError("--case: expected one of flat, cleat-transversal, cleat-longitudinal, camber-flat, "
+                            "camber-cleat, lateral, longitudinal, torsion; found '" + sc.load_case + "'");
+  ftire::FTireStaticCaseOptions o;
+  o.load_case = *c;
+  const std::string name = ftire::to_string(*c);
+  if (!sc.deflection.empty() && !sc.load.empty())
+    throw ftire::InputError("--deflection and --load contradict each other: give one or the other");
+  if (!sc.deflection.empty())
+    o.deflection_m = parse_option_quantity("--deflection", sc.deflection, ftire::Dimension::kLength, "20 mm");
+  if (!sc.load.empty()) o.load_n = parse_option_quantity("--load", sc.load, ftire::Dimension::kForce, "4000 N");
+  if (!sc.camber.empty()) {
+    if (!ftire::is_camber_case(*c))
+      throw ftire::InputError("--camber applies to the cases camber-flat and camber-cleat only, not to '" + name + "'");
+    o.camber_rad = parse_option_quantity("--camber", sc.camber, ftire::Dimension::kAngle, "4 deg", true);
+  } else if (ftire::is_camber_case(*c)) {
+    throw ftire::InputError("the case '" + name + "' needs --camber (e.g. --camber \"4 deg\")");
+  }
+  if (!sc.cleat.empty() && !ftire::is_cleat_case(*c))
+    throw ftire::InputError("--cleat applies to the cleat cases only, not to '" + name + "'");
+  if (ftire::is_cleat_case(*c)) {
+    const ftire::RoadSpec spec = ftire::read_road_spec_or_file(sc.cleat.empty() ? "20x10" : sc.cleat);
+    if (!std::holds_alternative<ftire::CleatSpec>(spec))
+      throw ftire::InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a road of type " + ftire::road_type_name(spec));
+    o.cleat = std::get<ftire::CleatSpec>(spec);
+  }
+  if (!sc.travel.empty()) {
+    if (!ftire::is_tangential_case(*c))
+      throw ftire::InputError("--travel applies to the cases lateral, longitudinal and torsion only, not to '" +
+                              name + "'");
+    o.travel = *c == ftire::StaticCase::kTorsion
+                   ? parse_option_quantity("--travel", sc.travel, ftire::Dimension::kAngle, "3 deg")
+                   : parse_option_quantity("--travel", sc.travel, ftire::Dimension::kLength, "10 mm");
+  }
+  o.steps = sc.steps;
+  o.tangential_steps = sc.tangential_steps;
+  const double pressure_arg = sc.pressure.empty() ? 0.0 : parse_pressure(sc.pressure);
+  const LoadedTire t = load_tire(sc.tire);
+  const std::vector<std::string> inputs = {sc.tire};
+  ftire::ensure_not_an_input(sc.csv, inputs);
+  ftire::ensure_not_an_input(sc.json, inputs);
+  o.pressure = sc.pressure.empty() ? t.file.basic.operating.nominal_pressure : pressure_arg;
+  if (!o.deflection_m && !o.load_n) o.load_n = t.file.basic.operating.nominal_load;
+  if (std::string e = o.Validate(); !e.empty()) throw ftire::InputError("static options: " + e);
+
+  int k = 0;
+  const ftire::FTireStaticCaseSummary res = ftire::ftire_static_load_case(*t.model, o, [&](const ftire::FTireStaticStep& s) {
+    ftire::app::log(common, "  step " + std::to_string(++k) + ": d = " + fixed(1e3 * s.deflection_m, 3) +
+                                " mm, Fz = " + fixed(s.force_n.z(), 1) + " N, " +
+                                std::to_string(s.newton_iterations) + " Newton iterations");
+  });
+  if (!res.converged) throw ftire::NumericalError("ftire-sim static " + name + ": " + res.message);
+
+  const bool torsion = *c == ftire::StaticCase::kTorsion;
+  std::ostringstream out;
+  out << "FTire/static: " << t.file.basic.identification.size << ", case " << name << ", " << pressure_text(o.pressure)
+      << "\n  " << t.model->belt().node_count() << " belt segments, " << t.model->tread().element_count()
+      << " contact elements; d = 0 at rim height " << fixed(1e3 * res.touch_height_m, 2) << " mm\n"
+      << "  forces of the road on the tire and moments about the wheel centre, C-axis (x forward, y left, z up)\n\n"
+      << pad_left("step", 5) << pad_left("d [mm]", 9) << pad_left("Fx [N]", 10) << pad_left("Fy [N]", 10)
+      << pad_left("Fz [N]", 10) << pad_left("Mx [N m]", 10) << pad_left("My [N m]", 10) << pad_left("Mz [N m]", 10)
+      << pad_left(torsion ? "turn [deg]" : "travel [mm]", 12) << pad_left("area [cm^2]", 12)
+      << pad_left("length [mm]", 12) << pad_left("width [mm]", 11) << pad_left("p_peak [kPa]", 13) << "\n";
+  for (size_t i = 0; i < res.steps.size(); ++i) {
+    const auto& r = res.steps[i];
+    out << pad_left(std::to_string(i + 1), 5) << pad_left(fixed(1e3 * r.deflection_m, 3), 9)
+        << pad_left(fixed(r.force_n.x(), 1), 10) << pad_left(fixed(r.force_n.y(), 1), 10)
+        << pad_left(fixed(r.force_n.z(), 1), 10) << pad_left(fixed(r.moment_nm.x(), 2), 10)
+        << pad_left(fixed(r.moment_nm.y(), 2), 10) << pad_left(fixed(r.moment_nm.z(), 2), 10)
+        << pad_left(torsion ? fixed(r.rotation_rad * 180.0 / std::numbers::pi, 3) : fixed(1e3 * r.displacement_m, 3), 12)
+        << pad_left(fixed(1e4 * r.contact_area_m2, 1), 12) << pad_left(fixed(1e3 * r.footprint_length_m, 1), 12)
+        << pad_left(fixed(1e3 * r.footprint_width_m, 1), 11) << pad_left(fixed(1e-3 * r.peak_pressure_pa, 1), 13)
+        << "\n";
+  }
+  if (const double kz = res.vertical_stiffness_n_m(); kz > 0.0)
+    out << "\n  vertical stiffness dFz/dd over the last vertical step: " << ftire::format_display(kz * 1e-3, 4)
+        << " N/mm\n";
+  std::fputs(out.str().c_str(), stdout);
+
+  if (!sc.csv.empty()) {
+    std::vector<ftire::CsvColumn> cols = {
+        {"step", "-", {}},         {"tangential", "-", {}},  {"deflection", "m", {}},
+        {"fx", "N", {}},           {"fy", "N", {}},          {"fz", "N", {}},
+        {"mx", "N m", {}},         {"my", "N m", {}},        {"mz", "N m", {}},
+        {"displacement", "m", {}}, {"rotation", "rad", {}},  {"contact_area", "m^2", {}},
+        {"footprint_length", "m", {}}, {"footprint_width", "m", {}}, {"peak_pressure", "Pa", {}}};
+    for (size_t i = 0; i < res.steps.size(); ++i) {
+      const auto& r = res.steps[i];
+      const double v[] = {static_cast<double>(i + 1), r.tangential ? 1.0 : 0.0, r.deflection_m, r.force_n.x(),
+                          r.force_n.y(), r.force_n.z(), r.moment_nm.x(), r.moment_nm.y(), r.moment_nm.z(),
+                          r.displacement_m, r.rotation_rad, r.contact_area_m2, r.footprint_length_m,
+                          r.footprint_width_m, r.peak_pressure_pa};
+      for (size_t j = 0; j < cols.size(); ++j) cols[j].values.push_back(v[j]);
+    }
+    ftire::write_file_atomic(sc.csv, [&](std::ostream& os) { ftire::write_csv(os, cols); }, inputs);
+  }
+  if (!sc.json.empty()) {
+    Json j = Json::object();
+    j.set("case", name);
+    j.set("dof", t.model->belt().dof_count());
+    j.set("pressure_pa", o.pressure);
+    j.set("camber_rad", o.camber_rad);
+    j.set("belt_segments", t.model->belt().node_count());
+    j.set("contact_elements", t.model->tread().element_count());
+    j.set("vertical_stiffness_n_per_m", res.vertical_stiffness_n_m());
+    Json steps = Json::array();
+    for (const auto& r : res.steps) {
+      Json js = Json::object();
+      js.set("stage", r.tangential ? "tangential" : "vertical");
+      js.set("deflection_m", r.deflection_m);
+      js.set("fx_n", r.force_n.x());
+      js.set("fy_n", r.force_n.y());
+      js.set("fz_n", r.force_n.z());
+      js.set("mx_nm", r.moment_nm.x());
+      js.set("my_nm", r.moment_nm.y());
+      js.set("mz_nm", r.moment_nm.z());
+      if (torsion) js.set("rotation_rad", r.rotation_rad);
+      else js.set("displacement_m", r.displacement_m);
+      js.set("contact_area_m2", r.contact_area_m2);
+      js.set("footprint_length_m", r.footprint_length_m);
+      js.set("footprint_width_m", r.footprint_width_m);
+      js.set("peak_pressure_pa", r.peak_pressure_pa);
+      js.set("elements_in_contact", r.elements_in_contact);
+      js.set("newton_iterations", r.newton_iterations);
+      steps.push(std::move(js));
+    }
+    j.set("steps", std::move(steps));
+    j.set("solve_time_s", res.solve_time_s);
+    ftire::app::write_json(sc.json, j, inputs);
+  }
+  return 0;
+}
+
+// ---- cleat -----------------------------------------------------------------------------------
+
+struct CleatCliOptions {
+  std::string tire, speed, load, axle_height, cleat, rig = "flat", duration, step, pressure, csv, tydex, json;
+};
+
+int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc) {
+  ftire::CleatTestOptions o;
+  o.speed = parse_option_quantity("--speed", cc.speed, ftire::Dimension::kSpeed, "60 km/h");
+  if (cc.load.empty() == cc.axle_height.empty())
+    throw ftire::InputError("give exactly one of --load (preload Fz, then the axle is held) and --axle-height");
+  if (!cc.load.empty()) o.load_n = parse_option_quantity("--load", cc.load, ftire::Dimension::kForce, "4000 N");
+  if (!cc.axle_height.empty())
+    o.axle_height_m = parse_option_quantity("--axle-height", cc.axle_height, ftire::Dimension::kLength, "295 mm");
+  const ftire::RoadSpec spec = ftire::read_road_spec_or_file(cc.cleat);
+  if (!std::holds_alternative<ftire::CleatSpec>(spec))
+    throw ftire::InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a road of type " + ftire::road_type_name(spec));
+  o.cleat = std::get<ftire::CleatSpec>(spec);
+  if (cc.rig.rfind("drum:", 0) == 0) {
+    o.drum_radius_m = parse_option_quantity("--rig drum:RADIUS", cc.rig.substr(5), ftire::Dimension::kLength, "1.25 m");
+  } else if (cc.rig != "flat") {
+    throw ftire::InputError("--rig: expected flat or drum:RADIUS (e.g. drum:1.25m), found '" + cc.rig + "'");
+  }
+  if (!cc.duration.empty())
+    o.duration_s = parse_option_quantity("--duration", cc.duration, ftire::Dimension::kTime, "0.1 s");
+  if (!cc.step.empty()) o.step_s = parse_option_quantity("--step", cc.step, ftire::Dimension::kTime, "0.5 ms");
+  if (!cc.tydex.empty()) ftire::app::not_implemented("ftire-sim cleat --tydex (TYDEX output)");
+  const double pressure_arg = cc.pressure.empty() ? 0.0 : parse_pressure(cc.pressure);
+  const LoadedTire t = load_tire(cc.tire);
+  const std::vector<std::string> inputs = {cc.tire};
+  ftire::ensure_not_an_input(cc.csv, inputs);
+  ftire::ensure_not_an_input(cc.json, inputs);
+  o.pressure = cc.pressure.empty() ? t.file.basic.operating.nominal_pressure : pressure_arg;
+  o.rolling_radius_m = t.file.basic.geometry.rolling_circumference / (2.0 * std::numbers::pi);
+  o.simulation.max_rim_rotation_per_step = t.file.basic.discretization.max_rim_rotation_per_step;
+  if (std::string e = o.Validate(); !e.empty()) throw ftire::InputError("cleat options: " + e);
+
+  ftire::app::log(common, "cleat test: " + t.file.basic.identification.size + " at " +
+                              ftire::format_display(o.speed * 3.6, 4) + " km/h, " + pressure_text(o.pressure));
+  const ftire::CleatTestResult r = ftire::run_cleat_test(*t.model, o);
+  if (!r.converged) throw ftire::NumericalError("ftire-sim cleat: " + r.message);
+
+  // summary on stdout: preload, then the peaks over the run
+  const auto span = [](const std::vector<double>& v) {
+    double lo = v.front(), hi = v.front();
+    for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
+    return std::pair{lo, hi};
+  };
+  const auto [fx_lo, fx_hi] = span(r.fx_n);
+  const auto [fz_lo, fz_hi] = span(r.fz_n);
+  std::ostringstream out;
+  out << "FTire cleat test: " << t.file.basic.identification.size << ", " << (o.drum_radius_m ? "drum" : "flat")
+      << " rig, cleat " << fixed(o.cleat.cleat.width * 1e3, 1) << " x " << fixed(o.cleat.cleat.height * 1e3, 1)
+      << " mm, " << fixed(o.speed * 3.6, 1) << " km/h, " << pressure_text(o.pressure) << "\n"
+      << "  axle held at " << fixed(r.axle_height_m * 1e3, 2) << " mm (preload Fz " << fixed(r.preload_n, 1)
+      << " N), spin " << fixed(r.spin_rad_s, 3) << " rad/s\n"
+      << "  Fx " << fixed(fx_lo, 1) << " .. " << fixed(fx_hi, 1) << " N, Fz " << fixed(fz_lo, 1) << " .. "
+      << fixed(fz_hi, 1) << " N (tire on rim, C-axis)\n"
+      << "  " << r.time_s.size() - 1 << " steps of " << ftire::format_display(o.step_s * 1e3, 4) << " ms, "
+      << r.substeps << " substeps; " << fixed(r.simulated_time_s, 4) << " s simulated in " << fixed(r.cpu_time_s, 3)
+      << " s CPU (real-time factor " << ftire::format_display(r.real_time_factor(), 3) << ")\n";
+  std::fputs(out.str().c_str(), stdout);
+
+  if (!cc.csv.empty()) {
+    std::vector<ftire::CsvColumn> cols = {{"time", "s", r.time_s}, {"x", "m", r.x_m},   {"fx", "N", r.fx_n},
+                                          {"fy", "N", r.fy_n},     {"fz", "N", r.fz_n}, {"mx", "N m", r.mx_nm},
+                                          {"my", "N m", r.my_nm},  {"mz", "N m", r.mz_nm}};
+    ftire::write_file_atomic(cc.csv, [&](std::ostream& os) { ftire::write_csv(os, cols); }, inputs);
+  }
+  if (!cc.json.empty()) {
+    Json j = Json::object();
+    j.set("real_time_factor", r.real_time_factor());
+    j.set("simulated_time_s", r.simulated_time_s);
+    j.set("cpu_time_s", r.cpu_time_s);
+    j.set("belt_segments", t.model->belt().node_count());
+    j.set("contact_elements", t.model->tread().element_count());
+    j.set("substeps", static_cast<double>(r.substeps));
+    j.set("speed_mps", o.speed);
+    j.set("pressure_pa", o.pressure);
+    j.set("axle_height_m", r.axle_height_m);
+    j.set("preload_n", r.preload_n);
+    j.set("spin_rad_s", r.spin_rad_s);
+    j.set("rig", o.drum_radius_m ? "drum" : "flat");
+    Json ch = Json::object();
+    ch.set("time_s", Json(r.time_s));
+    ch.set("x_m", Json(r.x_m));
+    ch.set("fx_n", Json(r.fx_n));
+    ch.set("fy_n", Json(r.fy_n));
+    ch.set("fz_n", Json(r.fz_n));
+    ch.set("mx_nm", Json(r.mx_nm));
+    ch.set("my_nm", Json(r.my_nm));
+    ch.set("mz_nm", Json(r.mz_nm));
+    j.set("channels", std::move(ch));
+    ftire::app::write_json(cc.json, j, inputs);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -129,7 +410,9 @@ int main(int argc, char** argv) {
       "(ISO 8855 / TYDEX: x forward, y left along the spin axis, z up).\n\n"
       "Sample runs:\n"
       "  ftire-sim check designs/205_55R16/ftire.yaml\n"
-      "  ftire-sim size \"205/55 R16 91V\"",
+      "  ftire-sim size \"205/55 R16 91V\"\n"
+      "  ftire-sim static designs/205_55R16/ftire.yaml --case flat --deflection \"20 mm\"\n"
+      "  ftire-sim cleat designs/205_55R16/ftire.yaml --speed \"30 km/h\" --load \"4000 N\" --cleat 20x20",
       "ftire-sim"};
   ftire::app::CommonOptions common;
   ftire::app::add_common_options(app, common);
@@ -141,8 +424,6 @@ int main(int argc, char** argv) {
   };
   const Sub pending[] = {
       {"info", "Internal (preprocessed) data of a tire data file and how well each target is met"},
-      {"cleat", "Fixed-axle cleat test: axle forces against time"},
-      {"static", "Static load cases (same cases and JSON as fetire-calc static)"},
       {"sweep", "Steady-state side-force or mu-slip sweep"},
       {"run", "A scenario file: rim motion tables, road, output channels"},
       {"modal", "Modes of the linearized FTire model"},
@@ -151,6 +432,56 @@ int main(int argc, char** argv) {
   for (const auto& s : pending) app.add_subcommand(s.name, s.help)->allow_extras();
 
   std::string tire_path, json_path, designation;
+
+  StaticCliOptions st;
+  auto* stat = app.add_subcommand(
+      "static",
+      "FTire/static: a static load case of the standing tire, with the cases, options and JSON of\n"
+      "fetire-calc static: the rim is placed where the tread touches the road (d = 0) and lowered in steps\n"
+      "(--deflection: deflection control; --load or neither: load control to that force or to the file's\n"
+      "nominal load); lateral, longitudinal and torsion then move the road along y or x, or turn it, at high\n"
+      "friction (mu = 3). Cases: flat, cleat-transversal, cleat-longitudinal, camber-flat, camber-cleat (need\n"
+      "--camber), lateral, longitudinal, torsion. Table per step: deflection, forces of the road on the tire and\n"
+      "moments about the wheel centre (C-axis: x forward, y left, z up), travel, contact area, footprint length\n"
+      "and width, peak contact pressure.\n"
+      "Sample run: ftire-sim static designs/205_55R16/ftire.yaml --case flat --deflection \"20 mm\" --json s.json");
+  stat->add_option("TIRE", st.tire, "Tire data file with internal data (YAML, docs/data-file.md)")->required();
+  stat->add_option("--case", st.load_case, "Load case (see above)")->required();
+  stat->add_option("--pressure", st.pressure, "Inflation (gauge) pressure: Pa or e.g. \"2.2 bar\" (default: nominal)");
+  stat->add_option("--deflection", st.deflection, "Final deflection from first contact: m or e.g. \"20 mm\"");
+  stat->add_option("--load", st.load, "Final Fz: N or e.g. \"4000 N\" (load control; default: the nominal load)");
+  stat->add_option("--camber", st.camber, "Camber (ISO inclination, positive: top of the wheel to -y): e.g. \"4 deg\"");
+  stat->add_option("--cleat", st.cleat, "Cleat SPEC (default \"20x10\") or road file (docs/roads.md)");
+  stat->add_option("--travel", st.travel, "Road travel (default \"10 mm\") or turn of torsion (default \"3 deg\")");
+  stat->add_option("--steps", st.steps, "Deflection steps")->check(CLI::Range(1, 1000))->capture_default_str();
+  stat->add_option("--tangential-steps", st.tangential_steps, "Steps of the tangential stage")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  stat->add_option("--csv", st.csv, "Write the steps as CSV to this file");
+  stat->add_option("--json", st.json, "Write the steps as JSON to this file");
+
+  CleatCliOptions cl;
+  auto* cleat = app.add_subcommand(
+      "cleat",
+      "Fixed-axle cleat test: the tire is preloaded standing (--load) or placed (--axle-height), the axle is\n"
+      "held at that height and the tire rolls at --speed over the cleat (flat rig: the rim moves forward,\n"
+      "the cleat's centre 0.5 m ahead; drum rig: the drum surface moves, its cleat reaching the top after\n"
+      "0.5 m). Spin from the file's rolling circumference. Channels every step: time, x, forces of the tire on\n"
+      "the rim and moments about its centre in the C-axis system (x forward, y left, z up) [s, m, N, N m].\n"
+      "Sample run: ftire-sim cleat designs/205_55R16/ftire.yaml --speed \"30 km/h\" --load \"4000 N\" "
+      "--cleat 20x20 --json c.json");
+  cleat->add_option("TIRE", cl.tire, "Tire data file with internal data")->required();
+  cleat->add_option("--speed", cl.speed, "Rolling speed: m/s or e.g. \"60 km/h\"")->required();
+  cleat->add_option("--load", cl.load, "Static preload Fz before the axle is held: N or e.g. \"4000 N\"");
+  cleat->add_option("--axle-height", cl.axle_height, "Axle height above the road (drum top): m or e.g. \"295 mm\"");
+  cleat->add_option("--cleat", cl.cleat, "Cleat SPEC (e.g. 20x20, 20x10:profile=trapezoid:edge=3mm) or road file")
+      ->required();
+  cleat->add_option("--rig", cl.rig, "flat or drum:RADIUS (e.g. drum:1.25m)")->capture_default_str();
+  cleat->add_option("--duration", cl.duration, "Simulated time (default: 0.9 m of travel / speed)");
+  cleat->add_option("--step", cl.step, "Integration and output step (default 0.5 ms)");
+  cleat->add_option("--pressure", cl.pressure, "Inflation (gauge) pressure (default: nominal)");
+  cleat->add_option("--csv", cl.csv, "Write the channels as CSV");
+  cleat->add_option("--tydex", cl.tydex, "Write the channels as TYDEX (not implemented yet: exits 2)");
+  cleat->add_option("--json", cl.json, "Write the channels and run figures as JSON");
   auto* check = app.add_subcommand(
       "check",
       "Load a tire data file strictly and summarize it: identification, data sets, and whether\n"
@@ -172,6 +503,8 @@ int main(int argc, char** argv) {
     for (const auto& s : pending)
       if (app.got_subcommand(s.name)) ftire::app::not_implemented(std::string("ftire-sim ") + s.name);
     if (app.got_subcommand(check)) return run_check(tire_path, json_path);
+    if (app.got_subcommand(stat)) return run_static(common, st);
+    if (app.got_subcommand(cleat)) return run_cleat(common, cl);
     if (app.got_subcommand(size)) return run_size(designation, json_path);
     return 0;
   });

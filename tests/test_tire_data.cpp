@@ -167,7 +167,10 @@ TEST(TireData, DesignFileLoads) {
   const ForceDeflection& flat = *t.static_data[0].flat;
   EXPECT_GT(flat.fz[1] / flat.deflection[1], 200e3);
   EXPECT_LT(flat.fz[1] / flat.deflection[1], 250e3);
-  EXPECT_FALSE(f.preprocessed);
+  // hand-set internal data for FTire until preprocessing exists, hashed on this basic data
+  ASSERT_TRUE(f.preprocessed);
+  EXPECT_TRUE(f.preprocessed->hand_parameterized);
+  EXPECT_EQ(f.preprocessed->basic_data_sha256, f.basic_sha256);
 }
 
 // --- round trips -----------------------------------------------------------------------------

@@ -1,5 +1,8 @@
 #include "app.h"
 
+#include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <iostream>
 
 #include "ftire/atomic_file.h"
@@ -29,6 +32,59 @@ void not_implemented(const std::string& what) {
 
 void log(const CommonOptions& options, const std::string& line) {
   if (!options.quiet) std::cerr << line << "\n";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string today_utc() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+  return buf;
+}
+
+std::string fixed(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
+std::string pad_left(const std::string& s, size_t width) {
+  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
+}
+std::string pad_right(const std::string& s, size_t width) {
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+}
+
+double parse_option_quantity(const std::string& option, const std::string& text, Dimension d,
+                             const std::string& example, bool allow_negative) {
+  const QuantityParse q = parse_quantity(text, d);
+  if (!q.value_si)
+    throw InputError(option + ": expected a " + dimension_name(d) + " (a number in " + si_unit(d) +
+                     " or e.g. \"" + example + "\"), found '" + text + "' (" + q.error + ")");
+  const double v = *q.value_si;
+  if (!std::isfinite(v) || (allow_negative ? false : !(v > 0.0)))
+    throw InputError(option + ": expected a " + std::string(dimension_name(d)) + " > 0, found '" +
+                     text + "'");
+  return v;
+}
+
+double parse_pressure(const std::string& text) {
+  const QuantityParse q = parse_quantity(text, Dimension::kPressure);
+  if (!q.value_si)
+    throw InputError("--pressure: expected a gauge pressure (a number in Pa or e.g. \"2.5 bar\"), found '" +
+                     text + "' (" + q.error + ")");
+  if (!(*q.value_si > 0.0) || !std::isfinite(*q.value_si))
+    throw InputError("--pressure: expected a gauge pressure > 0, found '" + text + "'");
+  return *q.value_si;
+}
+
+std::string pressure_text(double p_pa) {
+  return format_display(p_pa / 1e5, 4) + " bar (" + format_display(p_pa, 6) + " Pa gauge)";
 }
 
 void write_json(const std::string& path, const Json& json, const std::vector<std::string>& inputs) {

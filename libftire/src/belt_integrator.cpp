@@ -7,11 +7,15 @@
 #include <cmath>
 #include <sstream>
 
+#include "ftire/cyclic_band.h"
 #include "ftire/error.h"
 
 namespace ftire {
 
 struct BeltIntegrator::Solver {
+  // the cyclic-band solver where the ring is long enough for it (node couplings up to +-3 nodes:
+  // half bandwidth 5 * 3 + 4 = 19), else the general sparse LU
+  std::unique_ptr<CyclicBandSolver> band;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
   bool analyzed = false;
   Eigen::SparseMatrix<double> mass;
@@ -57,6 +61,9 @@ BeltIntegrator::BeltIntegrator(const BeltModel& model, const BeltIntegratorOptio
   std::vector<Eigen::Triplet<double>> t;
   for (int k = 0; k < model.dof_count(); ++k) t.emplace_back(k, k, model.mass_diagonal()(k));
   solver_->mass.setFromTriplets(t.begin(), t.end());
+  constexpr int kHalfBandwidth = kBeltDofPerNode * 3 + kBeltDofPerNode - 1;
+  if (model.dof_count() >= 4 * kHalfBandwidth)
+    solver_->band = std::make_unique<CyclicBandSolver>(model.dof_count(), kHalfBandwidth);
 }
 
 BeltIntegrator::~BeltIntegrator() = default;
@@ -98,6 +105,8 @@ BeltStepSummary BeltIntegrator::step(BeltState& state, const BeltConditions& c, 
   const double f0_norm = f0_.lpNorm<Eigen::Infinity>();
 
   bool converged = false;
+  bool factorized = false;  // a factorization of this step's Jacobian is at hand
+  double last_residual = INFINITY;
   double last_step = INFINITY;
   for (int it = 0; it < options_.max_iterations; ++it) {
     a1 = (q1 - q0 - h * v0 - h * h * (0.5 - beta_) * a0) / bh2;
@@ -124,24 +133,47 @@ BeltStepSummary BeltIntegrator::step(BeltState& state, const BeltConditions& c, 
       converged = true;
       break;
     }
-    Eigen::SparseMatrix<double> jac =
-        c_mass * solver_->mass - (1.0 - alpha_f_) * (eval_.stiffness + c_damp * eval_.damping);
-    // A fixed pattern for the LU's one symbolic analysis: the union with the declared load
-    // pattern (zeros), whatever part of it the load fills this step.
-    if (solver_->pattern.nonZeros() > 0) jac = jac + solver_->pattern;
-    if (load && load->stiffness.nonZeros() > 0) jac -= (1.0 - alpha_f_) * load->stiffness;
-    if (load && load->damping.nonZeros() > 0) jac -= (1.0 - alpha_f_) * c_damp * load->damping;
-    if (!solver_->analyzed) {
-      solver_->lu.analyzePattern(jac);
-      solver_->analyzed = true;
+    Eigen::VectorXd dq;
+    const bool refactor = !factorized || !options_.reuse_factorization ||
+                          summary.residual_norm > 0.5 * last_residual;
+    last_residual = summary.residual_norm;
+    if (solver_->band && !refactor) {
+      dq = solver_->band->solve(-r);
+    } else if (solver_->band) {
+      factorized = true;
+      CyclicBandSolver& b = *solver_->band;
+      b.set_zero();
+      b.add_diagonal(m, c_mass);
+      b.add(eval_.stiffness, -(1.0 - alpha_f_));
+      b.add(eval_.damping, -(1.0 - alpha_f_) * c_damp);
+      if (load && load->stiffness.nonZeros() > 0) b.add(load->stiffness, -(1.0 - alpha_f_));
+      if (load && load->damping.nonZeros() > 0) b.add(load->damping, -(1.0 - alpha_f_) * c_damp);
+      if (!b.factorize()) {
+        summary.termination = BeltStepTermination::kFailure;
+        summary.message = "the step Jacobian is singular";
+        break;
+      }
+      dq = b.solve(-r);
+    } else {
+      Eigen::SparseMatrix<double> jac =
+          c_mass * solver_->mass - (1.0 - alpha_f_) * (eval_.stiffness + c_damp * eval_.damping);
+      // A fixed pattern for the LU's one symbolic analysis: the union with the declared load
+      // pattern (zeros), whatever part of it the load fills this step.
+      if (solver_->pattern.nonZeros() > 0) jac = jac + solver_->pattern;
+      if (load && load->stiffness.nonZeros() > 0) jac -= (1.0 - alpha_f_) * load->stiffness;
+      if (load && load->damping.nonZeros() > 0) jac -= (1.0 - alpha_f_) * c_damp * load->damping;
+      if (!solver_->analyzed) {
+        solver_->lu.analyzePattern(jac);
+        solver_->analyzed = true;
+      }
+      solver_->lu.factorize(jac);
+      if (solver_->lu.info() != Eigen::Success) {
+        summary.termination = BeltStepTermination::kFailure;
+        summary.message = "the step Jacobian is singular";
+        break;
+      }
+      dq = solver_->lu.solve(-r);
     }
-    solver_->lu.factorize(jac);
-    if (solver_->lu.info() != Eigen::Success) {
-      summary.termination = BeltStepTermination::kFailure;
-      summary.message = "the step Jacobian is singular";
-      break;
-    }
-    const Eigen::VectorXd dq = solver_->lu.solve(-r);
     q1 += dq;
     last_step = dq.lpNorm<Eigen::Infinity>();
   }

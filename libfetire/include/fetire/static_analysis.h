@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "fetire/contact.h"
+#include "ftire/static_case.h"
 #include "fetire/fe_model.h"
 #include "fetire/inflation.h"
 #include "fetire/newton.h"
@@ -53,26 +54,13 @@
 
 namespace fetire {
 
-/// The load cases of FTire/calc.
-enum class StaticCase {
-  kFlat,               ///< vertical deflection on a flat road
-  kCleatTransversal,   ///< on a cleat across the tread (bar along y)
-  kCleatLongitudinal,  ///< on a cleat along the tread (bar along x)
-  kCamberFlat,         ///< on a flat road at camber
-  kCamberCleat,        ///< on a cleat at camber (transversal unless the cleat's angle says otherwise)
-  kLateral,            ///< loaded on a flat road, then the road moved along y at high friction
-  kLongitudinal,       ///< ... moved along x
-  kTorsion             ///< ... turned about its normal
-};
-/// "flat", "cleat-transversal", "cleat-longitudinal", "camber-flat", "camber-cleat", "lateral",
-/// "longitudinal", "torsion".
-const char* to_string(StaticCase c);
-/// The case of a name as to_string() writes it, or nullopt.
-std::optional<StaticCase> parse_static_case(std::string_view name);
-bool is_cleat_case(StaticCase c);
-bool is_camber_case(StaticCase c);
-/// lateral, longitudinal, torsion: a tangential stage after the vertical one.
-bool is_tangential_case(StaticCase c);
+// The load cases are shared with FTire (ftire/static_case.h).
+using ftire::StaticCase;
+using ftire::to_string;
+using ftire::parse_static_case;
+using ftire::is_cleat_case;
+using ftire::is_camber_case;
+using ftire::is_tangential_case;
 
 struct StaticOptions {
   StaticCase load_case = StaticCase::kFlat;

@@ -35,6 +35,10 @@ struct BeltIntegratorOptions {
   /// ...or when the Newton correction |dq|_inf <= position_tolerance [m, rad] after the
   /// residual has been evaluated at least once
   double position_tolerance = 1e-13;
+  /// Modified Newton: keep the step Jacobian's factorization over the iterations of a step and
+  /// refactorize only when the residual falls by less than half in an iteration (the converged
+  /// solution is the same; only the path to it differs)
+  bool reuse_factorization = true;
   std::string Validate() const;
 };
 

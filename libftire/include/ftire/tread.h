@@ -1,0 +1,199 @@
+#pragma once
+// The FTire tread and contact model (DESIGN.md section 6, "Tread"; docs/ftire-tread.md):
+// massless contact elements between neighbouring belt nodes, on lines across the tread width
+// (parallel or at seeded random lateral positions), each a radial tread-rubber column with a
+// unilateral normal spring-damper and a 2-D stick/slip shear element (ftire/friction.h) on the
+// road.
+//
+// Split (STYLE.md): TreadParameters (checked input) -> TreadModel (element layout, constant);
+// TreadState (per-element contact memory); evaluate_contact(...) is the contact processor of one
+// step: for the belt configuration (q, q_dot) and the rim pose it returns the generalized
+// contact forces on the belt DOF (ftire/belt_model.h numbering), their Jacobians and the new
+// element states. Pure: the previous state is not changed.
+//
+// Kinematics of an element at circumferential fraction s in [0, 1) of segment i (between belt
+// nodes i and i+1) and lateral position eta [m] (rim frame, as belt_model.h):
+//   belt line   P(s) = R e_r(theta_e) + sum_k N_k(s) u_k,   theta_e = theta_i + s Delta,
+//               u_k = p_k - R e_r(theta_k) the displacements of the nodes k = i-1 .. i+2 and
+//               N_k the Catmull-Rom weights (C1 across segments, sum N_k = 1, so the reference
+//               circle is exact and rigid translations are reproduced exactly);
+//   tangent     T = dP/ds = R Delta e_t(theta_e) + sum_k N_k'(s) u_k,
+//   normal      n = m / |m|,  m = T x e_y = (-T_z, 0, T_x)   (in the wheel plane, outward);
+//   torsion and lateral bending interpolated the same way: beta = sum N_k beta_k,
+//               kappa = sum N_k kappa_k;
+//   surface     X = P + eta cos(beta) e_y + (eta sin(beta) + w(eta) + h(eta)) n,
+//               w = kappa b_belt ((eta / b_belt)^2 - 1/12) the cross-section bending shape,
+//               h(eta) the height of the unloaded tread surface above the belt line.
+// X is the tread surface point of the element: where its rubber column meets the road.
+//
+// Contact (road frame, ftire/road.h): the road's tangent plane near X from three heights
+// (tangent_plane, spacing = contact_spacing / 2), penetration delta = n_r . (P_0 - X_w) >= 0,
+// normal force F_n = max(0, k_n delta + c_n delta_dot) along n_r, the shear element between X_w
+// and its anchor on the road (stick_slip_update; anchors as world points, projected on the
+// current plane each step). An element out of contact has no anchor; it takes one where it first
+// touches down.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <string>
+#include <vector>
+
+#include "ftire/friction.h"
+#include "ftire/road.h"
+#include "ftire/tire_data.h"
+
+namespace ftire {
+
+class BeltModel;
+
+/// The tread's physical and layout parameters (SI).
+struct TreadParameters {
+  double width = 0.0;  ///< b_t [m] > 0, tread width across which the lines are placed
+  int lines = 10;      ///< [-] contact lines across the tread, 1..100
+  /// [-] contact elements per belt segment and line, 1..50 (FTire: 5..50)
+  int elements_per_segment = 10;
+  bool random_placement = false;  ///< lateral positions random (seeded) instead of parallel
+  long random_seed = 1;           ///< [-] seed of the random placement
+  /// [Pa] > 0, tread rubber Young's modulus (compression of the rubber columns)
+  double rubber_modulus = 0.0;
+  double net_to_gross = 0.7;     ///< [-] in (0, 1], rubber share of the tread surface
+  double loss_factor = 0.15;     ///< [-] >= 0, tan(delta) of the tread rubber
+  /// [Hz] > 0, frequency at which tan(delta) is turned into a viscous damper c = k tan(delta)/omega
+  double damping_frequency = 100.0;
+  double cap_base_height = 0.0;  ///< [m] >= 0, rubber under the grooves
+  /// Groove depth d(eta) [m] >= 0 across the tread: (y, depth) knots, piecewise linear,
+  /// constant beyond the ends; one knot = uniform
+  std::vector<double> depth_y, depth;
+  /// Radial drop of the tread surface below the centre at eta [m]: (y, drop) knots; empty = flat
+  std::vector<double> drop_y, drop;
+  /// [m] > 0, height of the unloaded tread surface above the belt line at the centre (outer
+  /// radius minus belt radius)
+  double surface_height = 0.0;
+  /// [m] > 0, spacing of the three road heights of the tangent plane
+  double plane_spacing = 0.001;
+
+  /// Empty when valid; else names the field and the bound it violates.
+  std::string Validate() const;
+};
+
+/// Tread parameters from the basic data of a tire data file and the belt radius [m]:
+/// tread width, depth profile, cap base height, belt profile (as the tread drop), rubber
+/// modulus, net-to-gross, loss factor, discretization (lines, spacing -> elements per segment
+/// at the belt's arc length, placement, seed) and surface height = overall_diameter / 2 - R.
+/// Throws InputError (file `label`) on data the tread cannot use (e.g. tread wider than the
+/// section, surface below the belt).
+TreadParameters tread_parameters_from(const TireDataFile& file, double belt_radius,
+                                      double belt_arc_length, const std::string& label);
+
+/// One contact element's place.
+struct TreadElement {
+  int segment = 0;     ///< i: between belt nodes i and i+1 (mod N)
+  double s = 0.0;      ///< [-] circumferential fraction in [0, 1)
+  double eta = 0.0;    ///< [m] lateral position (rim frame y), |eta| <= width / 2
+  double height = 0.0;  ///< h(eta) [m] unloaded surface above the belt line
+  double normal_stiffness = 0.0;  ///< k_n [N/m] of the rubber column
+  double normal_damping = 0.0;    ///< c_n [N s/m]
+  double shear_stiffness = 0.0;   ///< k_t [N/m]
+  double shear_damping = 0.0;     ///< c_t [N s/m] (raised per step where mu falls with speed)
+  double area = 0.0;              ///< [m^2] rubber area (net) carried by the element
+};
+
+/// The built tread: element layout and laws, constant.
+class TreadModel {
+ public:
+  /// Throws InputError (key path "tread.<field>") when parameters.Validate() fails, or when the
+  /// tread is wider than makes sense for the belt (|eta| > 1.5 belt width).
+  TreadModel(const BeltModel& belt, const TreadParameters& parameters, const Friction& friction);
+
+  const TreadParameters& parameters() const { return parameters_; }
+  const std::vector<TreadElement>& elements() const { return elements_; }
+  int element_count() const { return static_cast<int>(elements_.size()); }
+  const FrictionLaw& friction() const { return friction_; }
+  /// [m] the largest |eta| of an element
+  double max_lateral() const { return max_lateral_; }
+  /// [m] the largest unloaded surface height h(eta) above the belt line
+  double max_height() const { return max_height_; }
+
+ private:
+  TreadParameters parameters_;
+  std::vector<TreadElement> elements_;
+  FrictionLaw friction_;
+  double max_lateral_ = 0.0, max_height_ = 0.0;
+};
+
+/// A contact element's memory between steps.
+struct TreadElementState {
+  bool in_contact = false;
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  ///< [m] world point of the shear tip
+  bool sticking = true;  ///< stick/slip memory flag
+  /// [N] normal force of the last step: it sets the shear damping floor of this step (frozen
+  /// over the step, so the force stays smooth in q and q_dot)
+  double normal_force = 0.0;
+  bool operator==(const TreadElementState&) const = default;
+};
+
+/// The per-element memory of the whole tread.
+struct TreadState {
+  std::vector<TreadElementState> elements;
+};
+TreadState initial_tread_state(const TreadModel& tread);
+
+/// Pose and motion of the rim in the world (road) frame.
+struct RimPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< c [m] rim centre
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< Q: world = c + Q rim-frame
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< c_dot [m/s]
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< omega_w [rad/s], world
+};
+
+/// What the contact processor evaluates: the generalized contact forces at (q, q_dot).
+struct ContactResult {
+  Eigen::VectorXd force;  ///< [N, N m] generalized contact force on the 5 N belt DOF
+  Eigen::SparseMatrix<double> stiffness;  ///< d force / d q (when requested)
+  Eigen::SparseMatrix<double> damping;    ///< d force / d q_dot (when requested)
+  TreadState state;                       ///< element states at the end of the step
+  // contact patch data (world frame, sums over elements in contact)
+  Eigen::Vector3d total_force = Eigen::Vector3d::Zero();  ///< [N] road on tire, world
+  Eigen::Vector3d total_moment = Eigen::Vector3d::Zero();  ///< [N m] about the rim centre, world
+  int elements_in_contact = 0;
+  int elements_sliding = 0;
+  int elements_tested = 0;  ///< evaluated past the rapid proximity test
+  double contact_area = 0.0;  ///< [m^2] net rubber area in contact
+  double peak_pressure = 0.0;  ///< [Pa] largest F_n / area
+  double friction_power = 0.0;  ///< [W] dissipated by sliding
+  Eigen::Vector2d patch_min = Eigen::Vector2d::Zero();  ///< [m] x, y extent of the contact
+  Eigen::Vector2d patch_max = Eigen::Vector2d::Zero();  ///< points in the world frame
+};
+
+/// Element surface point X(q) in the rim frame with its Jacobian dX/dq on the 20 local DOF
+/// (nodes i-1, i, i+1, i+2, 5 each) and, if wanted, the second derivative contracted with a
+/// force F: d^2 (F . X) / dq^2 (20 x 20). Exposed for the finite-difference tests.
+struct TreadKinematics {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 3, 20> jacobian = Eigen::Matrix<double, 3, 20>::Zero();
+  int nodes[4] = {0, 0, 0, 0};  ///< global node indices i-1, i, i+1, i+2
+};
+TreadKinematics tread_kinematics(const BeltModel& belt, const TreadElement& element,
+                                 const Eigen::VectorXd& q);
+Eigen::Matrix<double, 20, 20> tread_geometric_stiffness(const BeltModel& belt,
+                                                        const TreadElement& element,
+                                                        const Eigen::VectorXd& q,
+                                                        const Eigen::Vector3d& force);
+
+struct ContactOptions {
+  bool with_jacobians = true;
+  /// time step h [s] > 0 of the shear elements' implicit update; +infinity: quasi-static
+  /// (rates ignored)
+  double time_step = 1e-3;
+};
+
+/// The contact processor for one step ending at time t [s]: belt configuration (q, q_dot) in
+/// the rim frame, rim pose at t, previous element states. Out-of-contact elements lose their
+/// anchors. Elements whose belt segment is higher above the road's max_height over the segment's box
+/// than any of its surface points can reach are not evaluated (rapid proximity test).
+void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road& road, double t,
+                      const RimPose& rim, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                      const TreadState& previous, const ContactOptions& options,
+                      ContactResult& out);
+
+}  // namespace ftire

@@ -1,0 +1,343 @@
+// The FTire tread and contact processor (ftire/tread.h): element kinematics and its Jacobian,
+// the geometric stiffness, the contact forces' tangent against finite differences, and the
+// contact element against an analytic Coulomb pull.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/Geometry>
+
+#include "belt_test_support.h"
+#include "ftire/belt_model.h"
+#include "ftire/road.h"
+#include "ftire/tread.h"
+
+namespace {
+
+using belt_test::central_jacobian;
+using belt_test::relative_error;
+using namespace ftire;
+
+constexpr double kPi = 3.14159265358979323846;
+
+TreadParameters test_tread(int lines, int per_segment) {
+  TreadParameters p;
+  p.width = 0.16;
+  p.lines = lines;
+  p.elements_per_segment = per_segment;
+  p.rubber_modulus = 6e6;
+  p.net_to_gross = 0.7;
+  p.loss_factor = 0.15;
+  p.cap_base_height = 0.0025;
+  p.depth_y = {0.0};
+  p.depth = {0.008};
+  p.drop_y = {-0.08, 0.0, 0.08};
+  p.drop = {0.004, 0.0, 0.004};
+  p.surface_height = 0.012;
+  return p;
+}
+
+Friction test_friction(double mu) {
+  Friction f;
+  f.adhesion = mu;
+  f.sliding.sliding_speed = {0.0, 1.0, 10.0};
+  f.sliding.mu = {mu, 0.95 * mu, 0.8 * mu};
+  return f;
+}
+
+// A belt configuration away from the reference: every coordinate perturbed.
+Eigen::VectorXd perturbed(const BeltModel& belt, double size, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd q = reference_state(belt).position;
+  for (Eigen::Index k = 0; k < q.size(); ++k) q(k) += size * u(rng);
+  return q;
+}
+
+TEST(TreadKinematics, ReferenceSurfaceIsTheTreadContour) {
+  // At the reference the belt line is the circle R e_r(theta) (displacement interpolation) and
+  // the surface lies h(eta) outside it along e_r, at y = eta: exact up to round-off.
+  const BeltModel belt(belt_test::uniform_ring(40));
+  const TreadModel tread(belt, test_tread(5, 4), test_friction(1.0));
+  const Eigen::VectorXd q = reference_state(belt).position;
+  for (const TreadElement& e : tread.elements()) {
+    const double theta = belt.node_angle(e.segment) + e.s * belt.angle_step();
+    const Eigen::Vector3d expect((belt.radius() + e.height) * std::sin(theta), e.eta,
+                                 (belt.radius() + e.height) * std::cos(theta));
+    ASSERT_LT((tread_kinematics(belt, e, q).position - expect).norm(), 1e-14);
+  }
+  // the drop profile lowers the shoulder lines: eta = +-0.064 m sits 3.2 mm below the centre
+  EXPECT_NEAR(tread.elements()[0].height, 0.012 - 0.004 * 0.064 / 0.08, 1e-15);
+}
+
+TEST(TreadKinematics, RigidTranslationMovesEverySurfacePointAlike) {
+  // The Catmull-Rom weights sum to one, so a rigid translation of all nodes moves every
+  // element by the same vector and leaves the normal unchanged.
+  const BeltModel belt(belt_test::uniform_ring(40));
+  const TreadModel tread(belt, test_tread(3, 5), test_friction(1.0));
+  const Eigen::VectorXd q0 = reference_state(belt).position;
+  Eigen::VectorXd q1 = q0;
+  const Eigen::Vector3d d(0.003, -0.002, 0.005);
+  for (int i = 0; i < belt.node_count(); ++i) q1.segment<3>(5 * i) += d;
+  for (const TreadElement& e : tread.elements()) {
+    const Eigen::Vector3d x0 = tread_kinematics(belt, e, q0).position;
+    const Eigen::Vector3d x1 = tread_kinematics(belt, e, q1).position;
+    ASSERT_LT((x1 - x0 - d).norm(), 1e-15);
+  }
+}
+
+TEST(TreadKinematics, JacobianMatchesFiniteDifferences) {
+  // Central differences with step 1e-6 m: truncation ~ h^2 |X'''| ~ 1e-12 / l^2 and round-off
+  // eps |X| / h ~ 1e-10; 1e-7 relative holds both with margin.
+  const BeltModel belt(belt_test::uniform_ring(30));
+  const TreadModel tread(belt, test_tread(4, 3), test_friction(1.0));
+  const Eigen::VectorXd q = perturbed(belt, 0.004, 7);
+  for (std::size_t idx : {std::size_t(0), std::size_t(5), std::size_t(47), std::size_t(359)}) {
+    const TreadElement& e = tread.elements()[idx];
+    const TreadKinematics k = tread_kinematics(belt, e, q);
+    Eigen::VectorXd local(20);
+    for (int a = 0; a < 4; ++a) local.segment<5>(5 * a) = q.segment<5>(5 * k.nodes[a]);
+    const auto x_of = [&](const Eigen::VectorXd& l) {
+      Eigen::VectorXd full = q;
+      for (int a = 0; a < 4; ++a) full.segment<5>(5 * k.nodes[a]) = l.segment<5>(5 * a);
+      return Eigen::VectorXd(tread_kinematics(belt, e, full).position);
+    };
+    const Eigen::MatrixXd fd = central_jacobian(x_of, local, 1e-6);
+    EXPECT_LT(relative_error(k.jacobian, fd), 1e-7) << "element " << idx;
+  }
+}
+
+TEST(TreadKinematics, GeometricStiffnessMatchesFiniteDifferences) {
+  // d(J^T F)/dq at fixed F: the second derivatives of X; step 1e-6, tolerance as above but
+  // relative to the (small) geometric terms themselves, hence 1e-6.
+  const BeltModel belt(belt_test::uniform_ring(30));
+  const TreadModel tread(belt, test_tread(4, 3), test_friction(1.0));
+  const Eigen::VectorXd q = perturbed(belt, 0.004, 11);
+  const Eigen::Vector3d f(30.0, -12.0, 400.0);
+  for (std::size_t idx : {std::size_t(2), std::size_t(50), std::size_t(300)}) {
+    const TreadElement& e = tread.elements()[idx];
+    const TreadKinematics k = tread_kinematics(belt, e, q);
+    Eigen::VectorXd local(20);
+    for (int a = 0; a < 4; ++a) local.segment<5>(5 * a) = q.segment<5>(5 * k.nodes[a]);
+    const auto gen = [&](const Eigen::VectorXd& l) {
+      Eigen::VectorXd full = q;
+      for (int a = 0; a < 4; ++a) full.segment<5>(5 * k.nodes[a]) = l.segment<5>(5 * a);
+      return Eigen::VectorXd(tread_kinematics(belt, e, full).jacobian.transpose() * f);
+    };
+    const Eigen::MatrixXd fd = central_jacobian(gen, local, 1e-6);
+    EXPECT_LT(relative_error(tread_geometric_stiffness(belt, e, q, f), fd), 1e-6)
+        << "element " << idx;
+  }
+}
+
+// The belt pressed 4 mm onto a flat road under the bottom node (node N/2 at theta = pi), rim at
+// the origin: height of the road = -(R + h) + 4 mm.
+struct Pressed {
+  BeltModel belt{belt_test::uniform_ring(40)};
+  TreadModel tread;
+  FlatRoad road;
+  RimPose pose;
+  Eigen::VectorXd q;
+  explicit Pressed(double mu)
+      : tread(belt, test_tread(4, 3), test_friction(mu)), road(-(0.3 + 0.012) + 0.004) {
+    q = perturbed(belt, 0.0005, 3);
+  }
+};
+
+TEST(TreadContact, QuasiStaticTangentMatchesFiniteDifferences) {
+  // Sticking elements (anchors from a first evaluation, then the belt moved a little so the
+  // shear is nonzero): the force is smooth in q as long as no element changes stick/slip or
+  // contact, which the small FD step (1e-7 m) does not. Tolerance 1e-5: the contact Jacobian
+  // leaves out the dependence of the road plane on where the point is; on a flat road that is
+  // zero, so what remains is FD error.
+  for (double mu : {2.0, 0.05}) {  // all stick / many slide
+    Pressed s(mu);
+    ContactOptions co;
+    co.time_step = INFINITY;
+    ContactResult first;
+    const TreadState none = initial_tread_state(s.tread);
+    evaluate_contact(s.belt, s.tread, s.road, 0.0, s.pose, s.q, Eigen::VectorXd::Zero(s.q.size()),
+                     none, co, first);
+    ASSERT_GT(first.elements_in_contact, 10);
+    Eigen::VectorXd q1 = s.q;
+    for (int i = 0; i < s.belt.node_count(); ++i) q1(5 * i) += 0.0004;  // shear forwards
+    ContactResult r;
+    evaluate_contact(s.belt, s.tread, s.road, 0.0, s.pose, q1, Eigen::VectorXd::Zero(q1.size()),
+                     first.state, co, r);
+    // high friction: only the lightly loaded elements at the patch edge slide
+    if (mu < 1.0) EXPECT_GT(r.elements_sliding, r.elements_in_contact / 2);
+    else EXPECT_LT(r.elements_sliding, r.elements_in_contact / 4);
+    const auto f = [&](const Eigen::VectorXd& at) {
+      ContactResult c;
+      ContactOptions o = co;
+      o.with_jacobians = false;
+      evaluate_contact(s.belt, s.tread, s.road, 0.0, s.pose, at, Eigen::VectorXd::Zero(at.size()),
+                       first.state, o, c);
+      return c.force;
+    };
+    const Eigen::MatrixXd fd = central_jacobian(f, q1, 1e-7);
+    EXPECT_LT(relative_error(Eigen::MatrixXd(r.stiffness), fd), 1e-5) << "mu " << mu;
+  }
+}
+
+TEST(TreadContact, DynamicTangentsMatchFiniteDifferences) {
+  // With rates: d f / d q and d f / d q_dot at a rolling rim (omega about y), a moving rim and a
+  // belt velocity, sticking friction; step 1e-7 (positions) and 1e-5 (velocities).
+  Pressed s(2.0);
+  s.pose.angular_velocity = Eigen::Vector3d(0.0, 3.0, 0.0);
+  s.pose.velocity = Eigen::Vector3d(0.9, 0.0, 0.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd v(s.q.size());
+  for (Eigen::Index k = 0; k < v.size(); ++k) v(k) = 0.01 * u(rng);
+  ContactOptions co;
+  co.time_step = 1e-3;
+  ContactResult first, r;
+  evaluate_contact(s.belt, s.tread, s.road, 0.0, s.pose, s.q, v, initial_tread_state(s.tread), co,
+                   first);
+  ASSERT_GT(first.elements_in_contact, 10);
+  evaluate_contact(s.belt, s.tread, s.road, 1e-3, s.pose, s.q, v, first.state, co, r);
+  const auto force = [&](const Eigen::VectorXd& at_q, const Eigen::VectorXd& at_v) {
+    ContactResult c;
+    ContactOptions o = co;
+    o.with_jacobians = false;
+    evaluate_contact(s.belt, s.tread, s.road, 1e-3, s.pose, at_q, at_v, first.state, o, c);
+    return c.force;
+  };
+  const Eigen::MatrixXd fd_v =
+      central_jacobian([&](const Eigen::VectorXd& x) { return force(s.q, x); }, v, 1e-5);
+  EXPECT_LT(relative_error(Eigen::MatrixXd(r.damping), fd_v), 1e-6);
+  // The position tangent leaves out d(J q_dot)/dq (documented); with q_dot of 1 cm/s against
+  // the rolling speed that part is a small share, so compare at zero belt velocity.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(v.size());
+  ContactResult r0;
+  evaluate_contact(s.belt, s.tread, s.road, 1e-3, s.pose, s.q, zero, first.state, co, r0);
+  const Eigen::MatrixXd fd_q =
+      central_jacobian([&](const Eigen::VectorXd& x) { return force(x, zero); }, s.q, 1e-7);
+  EXPECT_LT(relative_error(Eigen::MatrixXd(r0.stiffness), fd_q), 1e-5);
+}
+
+TEST(TreadContact, ProximityTestSkipsOnlyWhatCannotTouch) {
+  // The rapid test must not change the result: the same evaluation on a road that reports no
+  // bound (max_height = +infinity) gives the same forces.
+  struct Unbounded final : Road {
+    FlatRoad inner;
+    explicit Unbounded(double h) : inner(h) {}
+    RoadSample sample(double x, double y, double t) const override { return inner.sample(x, y, t); }
+  };
+  Pressed s(1.0);
+  const Unbounded unbounded(-(0.3 + 0.012) + 0.004);
+  ContactOptions co;
+  co.time_step = INFINITY;
+  ContactResult a, b;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.q.size());
+  evaluate_contact(s.belt, s.tread, s.road, 0.0, s.pose, s.q, zero, initial_tread_state(s.tread),
+                   co, a);
+  evaluate_contact(s.belt, s.tread, unbounded, 0.0, s.pose, s.q, zero,
+                   initial_tread_state(s.tread), co, b);
+  EXPECT_EQ(a.elements_in_contact, b.elements_in_contact);
+  EXPECT_EQ((a.force - b.force).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LT(a.elements_tested, b.elements_tested / 4);  // most segments are skipped
+}
+
+TEST(TreadContact, NormalForceIsTheRubberColumnsCompression) {
+  // Undeformed belt pressed by delta at the bottom: each element in contact carries
+  // k_n (delta - (R + h)(1 - cos theta_e) ...) exactly; check the sum against a direct sum of
+  // k_n * penetration over the elements (independent of the assembly).
+  const BeltModel belt(belt_test::uniform_ring(60));
+  TreadParameters tp = test_tread(6, 4);
+  tp.drop_y.clear();
+  tp.drop.clear();
+  const TreadModel tread(belt, tp, test_friction(1.0));
+  const double road_h = -(0.3 + 0.012) + 0.005;
+  const FlatRoad road(road_h);
+  ContactOptions co;
+  co.time_step = INFINITY;
+  ContactResult r;
+  const Eigen::VectorXd q = reference_state(belt).position;
+  evaluate_contact(belt, tread, road, 0.0, RimPose{}, q, Eigen::VectorXd::Zero(q.size()),
+                   initial_tread_state(tread), co, r);
+  double expect = 0.0;
+  int count = 0;
+  for (const TreadElement& e : tread.elements()) {
+    const double theta = belt.node_angle(e.segment) + e.s * belt.angle_step();
+    const double z = (0.3 + e.height) * std::cos(theta);
+    if (z < road_h) {
+      expect += e.normal_stiffness * (road_h - z);
+      ++count;
+    }
+  }
+  EXPECT_EQ(r.elements_in_contact, count);
+  EXPECT_NEAR(r.total_force.z(), expect, 1e-9 * expect);
+  EXPECT_NEAR(r.total_force.x(), 0.0, 1e-9 * expect);  // symmetric patch, no shear yet
+  // the rubber area: strip * arc * net-to-gross per element
+  const TreadElement& e0 = tread.elements()[0];
+  EXPECT_NEAR(e0.area, (0.16 / 6) * (0.312 * 2 * kPi / 60 / 4) * 0.7, 1e-15);
+}
+
+TEST(TreadContact, CircularPullKeepsCoulombForceOppositeTheSlip) {
+  // One contact element dragged round a circle on the road (rim translated on a circle of
+  // 5 mm radius, belt rigid): once it slides, |F_t| = mu_slide(v) F_n and the force points
+  // against the slip velocity. The slip direction is known to the update only through the
+  // implicit return mapping (no per-axis treatment), so a 1 deg bound tests its isotropy.
+  const BeltModel belt(belt_test::uniform_ring(40));
+  TreadParameters tp = test_tread(1, 1);
+  tp.width = 0.01;
+  const TreadModel tread(belt, tp, test_friction(0.8));
+  // only the element of segment N/2 - 1 near the bottom touches: its surface point at
+  // theta = pi - Delta/2; put the road 0.5 mm into it
+  const TreadElement* bottom = nullptr;
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < tread.elements().size(); ++i)
+    if (tread.elements()[i].segment == belt.node_count() / 2 - 1) {
+      bottom = &tread.elements()[i];
+      index = i;
+    }
+  ASSERT_NE(bottom, nullptr);
+  const Eigen::VectorXd q = reference_state(belt).position;
+  // turn the rim by Delta/2 so that this element is the lowest (theta = pi) and its neighbour
+  // stays 3.8 mm above the road
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(0.5 * belt.angle_step(), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const double zs = (turn * tread_kinematics(belt, *bottom, q).position).z();
+  const FlatRoad road(zs + 0.0005);
+  const double h = 1e-4, radius = 0.005, w = 2 * kPi * 10.0;  // 10 Hz circle, 0.31 m/s
+  TreadState state = initial_tread_state(tread);
+  ContactOptions co;
+  co.time_step = h;
+  co.with_jacobians = false;
+  double worst_deg = 0.0, worst_ratio = 0.0;
+  int sliding_steps = 0;
+  for (int k = 0; k <= 400; ++k) {
+    const double t = k * h;
+    RimPose pose;
+    pose.rotation = turn;
+    pose.position = Eigen::Vector3d(radius * std::cos(w * t), radius * std::sin(w * t), 0.0);
+    pose.velocity = Eigen::Vector3d(-radius * w * std::sin(w * t), radius * w * std::cos(w * t), 0.0);
+    ContactResult r;
+    evaluate_contact(belt, tread, road, t, pose, q, Eigen::VectorXd::Zero(q.size()), state, co, r);
+    ASSERT_EQ(r.elements_in_contact, 1);
+    if (k > 100 && r.elements_sliding == 1) {
+      ++sliding_steps;
+      const Eigen::Vector2d ft = r.total_force.head<2>();
+      const double fn = r.total_force.z();
+      // the tip's slip velocity from its anchor's motion over the step (world points)
+      const Eigen::Vector2d slip =
+          ((r.state.elements[index].anchor - state.elements[index].anchor) / h).head<2>();
+      const double cosang = -ft.dot(slip) / (ft.norm() * slip.norm());
+      worst_deg = std::max(worst_deg, std::acos(std::min(1.0, cosang)) * 180.0 / kPi);
+      FrictionLaw law(test_friction(0.8));
+      worst_ratio = std::max(worst_ratio,
+                             std::abs(ft.norm() / (law.mu_sliding(slip.norm()) * fn) - 1.0));
+    }
+    state = r.state;
+  }
+  EXPECT_GT(sliding_steps, 250);
+  EXPECT_LT(worst_deg, 1.0);
+  // |F| = mu_slide(|s|) F_n is what the return mapping solves to 1e-13; the anchors are stored
+  // as world points and re-projected, so 1e-9 bounds that bookkeeping
+  EXPECT_LT(worst_ratio, 1e-9);
+}
+
+}  // namespace
