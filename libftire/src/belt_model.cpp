@@ -182,13 +182,18 @@ BeltModel::BeltModel(const BeltParameters& parameters) : parameters_(parameters)
     mass_diagonal_(dof(i, kBeltTorsion)) = torsion_inertia_;
     mass_diagonal_(dof(i, kBeltBending)) = bending_inertia_;
   }
+  reference_positions_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double th = node_angle(i);
+    reference_positions_[static_cast<std::size_t>(i)] =
+        parameters_.radius * Vector3d(std::sin(th), 0.0, std::cos(th));
+  }
 }
 
 double BeltModel::node_angle(int i) const { return angle_step_ * i; }
 
 Vector3d BeltModel::reference_position(int i) const {
-  const double th = node_angle(i);
-  return parameters_.radius * Vector3d(std::sin(th), 0.0, std::cos(th));
+  return reference_positions_[static_cast<std::size_t>(i)];
 }
 
 RimElementLaw BeltModel::rim_law(RimDirection direction, double p) const {
@@ -455,10 +460,8 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
   assert(c.external_force.size() == 0 || c.external_force.size() == ndof);
   if (c.external_force.size() == ndof) out.force += c.external_force;
   if (with_jacobians) {
-    out.stiffness.resize(ndof, ndof);
-    out.stiffness.setFromTriplets(tk.begin(), tk.end());
-    out.damping.resize(ndof, ndof);
-    out.damping.setFromTriplets(tc.begin(), tc.end());
+    out.stiffness_scatter.assemble(tk, ndof, ndof, out.stiffness);
+    out.damping_scatter.assemble(tc, ndof, ndof, out.damping);
   }
 }
 

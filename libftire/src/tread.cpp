@@ -71,9 +71,8 @@ Local local_kinematics(const BeltModel& belt, const TreadElement& e, const Eigen
   const double r = belt.radius();
   const double delta = belt.angle_step();
   catmull_rom(e.s, l.n, l.dn);
-  const double theta = belt.node_angle(e.segment) + e.s * delta;
-  const Eigen::Vector3d e_r(std::sin(theta), 0.0, std::cos(theta));
-  const Eigen::Vector3d e_t(std::cos(theta), 0.0, -std::sin(theta));
+  const Eigen::Vector3d e_r(e.sin_theta, 0.0, e.cos_theta);
+  const Eigen::Vector3d e_t(e.cos_theta, 0.0, -e.sin_theta);
   Eigen::Vector3d p = r * e_r;
   l.t = r * delta * e_t;
   for (int a = 0; a < 4; ++a) {
@@ -199,6 +198,9 @@ TreadModel::TreadModel(const BeltModel& belt, const TreadParameters& parameters,
         TreadElement e;
         e.segment = i;
         e.s = (j + 0.5) / per;
+        const double theta = belt.node_angle(i) + e.s * belt.angle_step();
+        e.sin_theta = std::sin(theta);
+        e.cos_theta = std::cos(theta);
         e.eta = p.random_placement ? across(rng) : -half + (l + 0.5) * strip;
         const double depth = table_value(p.depth_y, p.depth, e.eta);
         const double centre_depth = table_value(p.depth_y, p.depth, 0.0);

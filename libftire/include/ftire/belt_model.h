@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "ftire/belt_elements.h"
+#include "ftire/sparse_assembly.h"
 
 namespace ftire {
 
@@ -157,6 +158,7 @@ class BeltModel {
   double angle_step_ = 0.0, arc_length_ = 0.0, chord_length_ = 0.0;
   double node_mass_ = 0.0, torsion_inertia_ = 0.0, bending_inertia_ = 0.0;
   Eigen::VectorXd mass_diagonal_;
+  std::vector<Eigen::Vector3d> reference_positions_;
 };
 
 /// Node-rim elements of one node in this order: radial, tangential, lateral, torsion, bending.
@@ -214,6 +216,8 @@ struct BeltForces {
   Eigen::SparseMatrix<double> damping;    ///< df/dq_dot [N s/m ...] (when requested)
   std::vector<RimElementState> rim;       ///< internal states at the end of the step
   BeltEnergy energy;
+  /// assembly workspaces: the Jacobians' pattern repeats, so later calls skip the sort
+  TripletScatter stiffness_scatter, damping_scatter;
 };
 
 /// Assembles the generalized forces at (q, v) for the step from `previous` (its positions and

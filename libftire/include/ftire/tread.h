@@ -96,6 +96,7 @@ struct TreadElement {
   double shear_stiffness = 0.0;   ///< k_t [N/m]
   double shear_damping = 0.0;     ///< c_t [N s/m] (raised per step where mu falls with speed)
   double area = 0.0;              ///< [m^2] rubber area (net) carried by the element
+  double sin_theta = 0.0, cos_theta = 1.0;  ///< of the reference angle theta_e (cached)
 };
 
 /// The built tread: element layout and laws, constant.
