@@ -306,7 +306,8 @@ int run_static(const ftire::app::CommonOptions& common, const StaticCliOptions& 
 // ---- cleat -----------------------------------------------------------------------------------
 
 struct CleatCliOptions {
-  std::string tire, speed, load, axle_height, cleat, rig = "flat", duration, step, pressure, csv, tydex, json;
+  std::string tire, speed, load, axle_height, cleat, rig = "flat", duration, step, pressure, rolling_radius, csv,
+      tydex, json;
 };
 
 int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc) {
@@ -336,7 +337,8 @@ int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc
   ftire::ensure_not_an_input(cc.csv, inputs);
   ftire::ensure_not_an_input(cc.json, inputs);
   o.pressure = cc.pressure.empty() ? t.file.basic.operating.nominal_pressure : pressure_arg;
-  o.rolling_radius_m = t.file.basic.geometry.rolling_circumference / (2.0 * std::numbers::pi);
+  if (!cc.rolling_radius.empty())
+    o.rolling_radius_m = parse_option_quantity("--rolling-radius", cc.rolling_radius, ftire::Dimension::kLength, "0.305 m");
   o.simulation.max_rim_rotation_per_step = t.file.basic.discretization.max_rim_rotation_per_step;
   if (std::string e = o.Validate(); !e.empty()) throw ftire::InputError("cleat options: " + e);
 
@@ -358,7 +360,9 @@ int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc
       << " rig, cleat " << fixed(o.cleat.cleat.width * 1e3, 1) << " x " << fixed(o.cleat.cleat.height * 1e3, 1)
       << " mm, " << fixed(o.speed * 3.6, 1) << " km/h, " << pressure_text(o.pressure) << "\n"
       << "  axle held at " << fixed(r.axle_height_m * 1e3, 2) << " mm (preload Fz " << fixed(r.preload_n, 1)
-      << " N), spin " << fixed(r.spin_rad_s, 3) << " rad/s\n"
+      << " N), spin " << fixed(r.spin_rad_s, 3) << " rad/s (rolling radius " << fixed(1e3 * r.rolling_radius_m, 2)
+      << " mm" << (cc.rolling_radius.empty() ? ", free rolling; rolling resistance " + fixed(r.rolling_resistance_n, 1) + " N" : "")
+      << ")\n"
       << "  Fx " << fixed(fx_lo, 1) << " .. " << fixed(fx_hi, 1) << " N, Fz " << fixed(fz_lo, 1) << " .. "
       << fixed(fz_hi, 1) << " N (tire on rim, C-axis)\n"
       << "  " << r.time_s.size() - 1 << " steps of " << ftire::format_display(o.step_s * 1e3, 4) << " ms, "
@@ -385,6 +389,8 @@ int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc
     j.set("axle_height_m", r.axle_height_m);
     j.set("preload_n", r.preload_n);
     j.set("spin_rad_s", r.spin_rad_s);
+    j.set("rolling_radius_m", r.rolling_radius_m);
+    j.set("rolling_resistance_n", r.rolling_resistance_n);
     j.set("rig", o.drum_radius_m ? "drum" : "flat");
     Json ch = Json::object();
     ch.set("time_s", Json(r.time_s));
@@ -397,6 +403,119 @@ int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc
     ch.set("mz_nm", Json(r.mz_nm));
     j.set("channels", std::move(ch));
     ftire::app::write_json(cc.json, j, inputs);
+  }
+  return 0;
+}
+
+
+// ---- sweep -----------------------------------------------------------------------------------
+
+struct SweepCliOptions {
+  std::string tire, kind, load, speed, range, pressure, rolling_radius, csv, json;
+};
+
+// START:STOP:STEP of slip angles (SI rad or with a unit, "2 deg") or slip ratios (plain numbers)
+std::vector<double> parse_range(const std::string& text, bool angle) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char ch : text) {
+    if (ch == ':') {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  parts.push_back(cur);
+  if (parts.size() != 3)
+    throw ftire::InputError("--range: expected START:STOP:STEP (e.g. \"-8deg:8deg:2deg\" or \"-0.2:0.2:0.05\"), found '" +
+                            text + "'");
+  double v[3];
+  for (int i = 0; i < 3; ++i)
+    v[i] = angle ? parse_option_quantity("--range", parts[static_cast<size_t>(i)], ftire::Dimension::kAngle, "2 deg", true)
+                 : parse_option_quantity("--range", parts[static_cast<size_t>(i)], ftire::Dimension::kDimensionless,
+                                         "0.05", true);
+  if (!(v[2] > 0.0) || !(v[1] >= v[0]) || (v[1] - v[0]) / v[2] > 200)
+    throw ftire::InputError("--range: expected START <= STOP and 0 < STEP with at most 200 points, found '" + text + "'");
+  std::vector<double> pts;
+  for (int k = 0; v[0] + k * v[2] <= v[1] + 1e-9 * v[2]; ++k) pts.push_back(v[0] + k * v[2]);
+  return pts;
+}
+
+int run_sweep(const ftire::app::CommonOptions& common, const SweepCliOptions& sc) {
+  ftire::SweepOptions o;
+  if (sc.kind == "side-force") o.kind = ftire::SweepOptions::Kind::kSideForce;
+  else if (sc.kind == "mu-slip") o.kind = ftire::SweepOptions::Kind::kMuSlip;
+  else throw ftire::InputError("--kind: expected side-force or mu-slip, found '" + sc.kind + "'");
+  const bool side = o.kind == ftire::SweepOptions::Kind::kSideForce;
+  o.load_n = parse_option_quantity("--load", sc.load, ftire::Dimension::kForce, "4000 N");
+  o.speed = parse_option_quantity("--speed", sc.speed, ftire::Dimension::kSpeed, "60 km/h");
+  o.points = parse_range(sc.range.empty() ? (side ? "-8deg:8deg:2deg" : "-0.2:0.2:0.05") : sc.range, side);
+  const double pressure_arg = sc.pressure.empty() ? 0.0 : parse_pressure(sc.pressure);
+  const LoadedTire t = load_tire(sc.tire);
+  const std::vector<std::string> inputs = {sc.tire};
+  ftire::ensure_not_an_input(sc.csv, inputs);
+  ftire::ensure_not_an_input(sc.json, inputs);
+  o.pressure = sc.pressure.empty() ? t.file.basic.operating.nominal_pressure : pressure_arg;
+  if (!sc.rolling_radius.empty())
+    o.rolling_radius_m = parse_option_quantity("--rolling-radius", sc.rolling_radius, ftire::Dimension::kLength, "0.305 m");
+  o.simulation.max_rim_rotation_per_step = t.file.basic.discretization.max_rim_rotation_per_step;
+  if (std::string e = o.Validate(); !e.empty()) throw ftire::InputError("sweep options: " + e);
+  ftire::app::log(common, "sweep " + sc.kind + ": " + std::to_string(o.points.size()) + " points at " +
+                              ftire::format_display(o.speed * 3.6, 4) + " km/h, Fz " + ftire::format_display(o.load_n, 5) + " N");
+  const ftire::SweepResult r = ftire::run_sweep(*t.model, o);
+  if (!r.converged) throw ftire::NumericalError("ftire-sim sweep: " + r.message);
+  std::ostringstream out;
+  out << "FTire " << sc.kind << " sweep: " << t.file.basic.identification.size << ", " << fixed(o.speed * 3.6, 1)
+      << " km/h, preload " << fixed(o.load_n, 0) << " N (axle held at " << fixed(1e3 * r.axle_height_m, 2)
+      << " mm, rolling radius " << fixed(1e3 * r.rolling_radius_m, 2) << " mm), "
+      << pressure_text(o.pressure) << "\n  steady-state means, tire on rim, C-axis (x forward, y left, z up)"
+      << (side ? "; slip angle tan(alpha) = -v_y / v_x" : "; slip ratio kappa = Omega r_e / V - 1") << "\n\n"
+      << pad_left(side ? "alpha [deg]" : "kappa [-]", 12) << pad_left("Fx [N]", 10) << pad_left("Fy [N]", 10)
+      << pad_left("Fz [N]", 10) << pad_left("Mx [N m]", 10) << pad_left("My [N m]", 10) << pad_left("Mz [N m]", 10)
+      << pad_left("sliding", 9) << "\n";
+  for (const auto& p : r.points)
+    out << pad_left(side ? fixed(p.slip * 180.0 / std::numbers::pi, 2) : fixed(p.slip, 3), 12)
+        << pad_left(fixed(p.force_c.x(), 1), 10) << pad_left(fixed(p.force_c.y(), 1), 10)
+        << pad_left(fixed(p.force_c.z(), 1), 10) << pad_left(fixed(p.moment_c.x(), 2), 10)
+        << pad_left(fixed(p.moment_c.y(), 2), 10) << pad_left(fixed(p.moment_c.z(), 2), 10)
+        << pad_left(fixed(p.sliding_share, 3), 9) << "\n";
+  std::fputs(out.str().c_str(), stdout);
+  std::vector<double> slip, fx, fy, fz, mx, my, mz, sl;
+  for (const auto& p : r.points) {
+    slip.push_back(p.slip);
+    fx.push_back(p.force_c.x());
+    fy.push_back(p.force_c.y());
+    fz.push_back(p.force_c.z());
+    mx.push_back(p.moment_c.x());
+    my.push_back(p.moment_c.y());
+    mz.push_back(p.moment_c.z());
+    sl.push_back(p.sliding_share);
+  }
+  if (!sc.csv.empty()) {
+    const std::vector<ftire::CsvColumn> cols = {
+        {side ? "slip_angle" : "slip_ratio", side ? "rad" : "-", slip}, {"fx", "N", fx}, {"fy", "N", fy},
+        {"fz", "N", fz}, {"mx", "N m", mx}, {"my", "N m", my}, {"mz", "N m", mz}, {"sliding_share", "-", sl}};
+    ftire::write_file_atomic(sc.csv, [&](std::ostream& os) { ftire::write_csv(os, cols); }, inputs);
+  }
+  if (!sc.json.empty()) {
+    Json j = Json::object();
+    j.set("kind", sc.kind);
+    j.set("speed_mps", o.speed);
+    j.set("load_n", o.load_n);
+    j.set("pressure_pa", o.pressure);
+    j.set("axle_height_m", r.axle_height_m);
+    j.set("rolling_radius_m", r.rolling_radius_m);
+    j.set(side ? "slip_angle_rad" : "slip_ratio", Json(slip));
+    j.set("fx_n", Json(fx));
+    j.set("fy_n", Json(fy));
+    j.set("fz_n", Json(fz));
+    j.set("mx_nm", Json(mx));
+    j.set("my_nm", Json(my));
+    j.set("mz_nm", Json(mz));
+    j.set("sliding_share", Json(sl));
+    j.set("cpu_time_s", r.cpu_time_s);
+    ftire::app::write_json(sc.json, j, inputs);
   }
   return 0;
 }
@@ -424,7 +543,6 @@ int main(int argc, char** argv) {
   };
   const Sub pending[] = {
       {"info", "Internal (preprocessed) data of a tire data file and how well each target is met"},
-      {"sweep", "Steady-state side-force or mu-slip sweep"},
       {"run", "A scenario file: rim motion tables, road, output channels"},
       {"modal", "Modes of the linearized FTire model"},
       {"transfer", "Transfer functions of the linearized FTire model"},
@@ -459,13 +577,34 @@ int main(int argc, char** argv) {
   stat->add_option("--csv", st.csv, "Write the steps as CSV to this file");
   stat->add_option("--json", st.json, "Write the steps as JSON to this file");
 
+  SweepCliOptions sw;
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "Steady-state sweeps: the tire is preloaded standing to --load, the axle held at that height, and at\n"
+      "each point it rolls at --speed on a flat road until steady (0.8 m) and the forces are averaged over\n"
+      "0.2 m. side-force: the wheel is yawed by the slip angle (tan alpha = -v_y / v_x, points in rad or\n"
+      "with a unit, default -8deg:8deg:2deg) -> Fy(alpha), Mz(alpha); mu-slip: spin (1 + kappa) V / r_e\n"
+      "(default -0.2:0.2:0.05) -> Fx(kappa). Forces of the tire on the rim, C-axis [N, N m].\n"
+      "Sample run: ftire-sim sweep designs/205_55R16/ftire.yaml --kind side-force --load \"4000 N\" "
+      "--speed \"36 km/h\" --range=-4deg:4deg:2deg");
+  sweep->add_option("TIRE", sw.tire, "Tire data file with internal data")->required();
+  sweep->add_option("--kind", sw.kind, "side-force or mu-slip")->required();
+  sweep->add_option("--load", sw.load, "Preload Fz: N or e.g. \"4000 N\"")->required();
+  sweep->add_option("--speed", sw.speed, "Rolling speed: m/s or e.g. \"60 km/h\"")->required();
+  sweep->add_option("--range", sw.range, "START:STOP:STEP of slip angles or slip ratios");
+  sweep->add_option("--pressure", sw.pressure, "Inflation (gauge) pressure (default: nominal)");
+  sweep->add_option("--rolling-radius", sw.rolling_radius,
+                    "Rolling radius r_e of the spin (default: the model's free rolling, M_y = 0, found first)");
+  sweep->add_option("--csv", sw.csv, "Write the points as CSV");
+  sweep->add_option("--json", sw.json, "Write the points as JSON");
+
   CleatCliOptions cl;
   auto* cleat = app.add_subcommand(
       "cleat",
       "Fixed-axle cleat test: the tire is preloaded standing (--load) or placed (--axle-height), the axle is\n"
       "held at that height and the tire rolls at --speed over the cleat (flat rig: the rim moves forward,\n"
       "the cleat's centre 0.5 m ahead; drum rig: the drum surface moves, its cleat reaching the top after\n"
-      "0.5 m). Spin from the file's rolling circumference. Channels every step: time, x, forces of the tire on\n"
+      "0.5 m). Spin at free rolling (zero drive torque, found first) unless --rolling-radius. Channels every step: time, x, forces of the tire on\n"
       "the rim and moments about its centre in the C-axis system (x forward, y left, z up) [s, m, N, N m].\n"
       "Sample run: ftire-sim cleat designs/205_55R16/ftire.yaml --speed \"30 km/h\" --load \"4000 N\" "
       "--cleat 20x20 --json c.json");
@@ -479,6 +618,8 @@ int main(int argc, char** argv) {
   cleat->add_option("--duration", cl.duration, "Simulated time (default: 0.9 m of travel / speed)");
   cleat->add_option("--step", cl.step, "Integration and output step (default 0.5 ms)");
   cleat->add_option("--pressure", cl.pressure, "Inflation (gauge) pressure (default: nominal)");
+  cleat->add_option("--rolling-radius", cl.rolling_radius,
+                    "Rolling radius r_e of the spin (default: the model's free rolling, M_y = 0, found first)");
   cleat->add_option("--csv", cl.csv, "Write the channels as CSV");
   cleat->add_option("--tydex", cl.tydex, "Write the channels as TYDEX (not implemented yet: exits 2)");
   cleat->add_option("--json", cl.json, "Write the channels and run figures as JSON");
@@ -505,6 +646,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand(check)) return run_check(tire_path, json_path);
     if (app.got_subcommand(stat)) return run_static(common, st);
     if (app.got_subcommand(cleat)) return run_cleat(common, cl);
+    if (app.got_subcommand(sweep)) return run_sweep(common, sw);
     if (app.got_subcommand(size)) return run_size(designation, json_path);
     return 0;
   });

@@ -1,5 +1,13 @@
 include(GoogleTest)
 
+# Per-test time limits [s]. A sanitizer build runs several times slower (ASan + UBSan checks on
+# every access), so its limits are scaled: the limits catch hangs, not slowness.
+if(FTIRE_SANITIZE)
+  set(FTIRE_TEST_TIMEOUT 600)
+else()
+  set(FTIRE_TEST_TIMEOUT 120)
+endif()
+
 # ftire_add_test(NAME SOURCES...): one GoogleTest executable, discovered test by test by CTest.
 # Every test links both libraries and knows the source tree (for templates/, designs/, tests/data).
 function(ftire_add_test name)
@@ -8,7 +16,7 @@ function(ftire_add_test name)
                         ftire_build_flags)
   target_compile_definitions(${name} PRIVATE
     FTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FTIRE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${FTIRE_TEST_TIMEOUT})
 endfunction()
 
 # each tests/test_<area>.cpp is one executable named after its file
@@ -23,6 +31,6 @@ file(GLOB FTIRE_CLI_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.s
 foreach(script IN LISTS FTIRE_CLI_TESTS)
   get_filename_component(name "${script}" NAME_WE)
   add_test(NAME cli.${name} COMMAND bash "${script}")
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${FTIRE_TEST_TIMEOUT} ENVIRONMENT
     "FTIRE_BIN=${PROJECT_BINARY_DIR}/apps;FTIRE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()

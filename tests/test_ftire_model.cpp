@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
+#include "ftire/friction.h"
 #include "ftire/ftire_model.h"
+#include "ftire/ftire_rigs.h"
+#include "ftire/ftire_static.h"
 #include "ftire/tire_data.h"
 
 namespace {
@@ -146,6 +150,86 @@ TEST(FTireStatic, TangentMatchesFiniteDifferencesUnderCamber) {
       worst = std::max(worst, (fd - k.col(col)).cwiseAbs().maxCoeff() / k.col(col).cwiseAbs().maxCoeff());
     }
   EXPECT_LT(worst, 1e-5);
+}
+
+}  // namespace
+
+namespace {
+
+// The fixture at a coarse resolution for the rolling tests (speed: 60 segments, 4 lines, 5 mm).
+std::unique_ptr<FTireModel> coarse_model(const TireDataFile& file) {
+  TireDataFile f = file;
+  f.basic.discretization.belt_segments = 60;
+  f.basic.discretization.contact_lines = 4;
+  f.basic.discretization.contact_spacing = 0.005;
+  return load_ftire_model(f, kFixture);
+}
+
+TEST(FTireRigs, SideForcePassesThroughZeroAndSaturatesAtMuFz) {
+  // Steady-state side force of the free-rolling tire at 10 m/s, 3000 N. References: symmetry
+  // (Fy(-alpha) = -Fy(alpha) for the symmetric tire, to 1e-6 of Fz: only round-off differs),
+  // Fy(0) = 0, dFy/dalpha > 0 with tan(alpha) = -v_y / v_x, and at 30 deg, where nearly the
+  // whole patch slides, the resultant road force saturates: at most mu_adh Fz (no element can
+  // carry more), and at least 0.7 mu_slide(v_slide) Fz. The gap to mu_slide Fz is real and
+  // measured: the elements at the leading edge still adhere and build up shear, and an element
+  // carries no shear in the substep it touches down in; at this coarse resolution (5 mm, 60
+  // segments) the resultant is 0.73 mu_slide Fz, at the default one (2 mm, 100) 0.82 (ftire-sim
+  // sweep, docs/ftire-tread.md).
+  const Fixture f;
+  const auto model = coarse_model(f.file);
+  SweepOptions o;
+  o.kind = SweepOptions::Kind::kSideForce;
+  o.speed = 10.0;
+  o.load_n = 3000.0;
+  o.pressure = f.pressure;
+  const double deg = 3.14159265358979323846 / 180.0;
+  o.points = {-1.0 * deg, 0.0, 1.0 * deg, 30.0 * deg};
+  o.settle_m = 0.6;
+  o.average_m = 0.15;
+  const SweepResult r = run_sweep(*model, o);
+  ASSERT_TRUE(r.converged) << r.message;
+  const double fz = r.points[1].force_c.z();
+  EXPECT_LT(std::abs(r.points[1].force_c.y()), 1e-6 * fz);
+  EXPECT_GT(r.points[2].force_c.y(), 0.0);
+  EXPECT_NEAR(r.points[0].force_c.y(), -r.points[2].force_c.y(), 1e-6 * fz);
+  // cornering stiffness of a passenger tire at 3 kN: tens of kN/rad
+  const double c_alpha = r.points[2].force_c.y() / (1.0 * deg);
+  EXPECT_GT(c_alpha, 2e4);
+  EXPECT_LT(c_alpha, 2e5);
+  const SweepPoint& big = r.points[3];
+  const double resultant = std::hypot(big.force_c.x(), big.force_c.y());
+  const FrictionLaw law(f.file.basic.friction);
+  const double v_slide = o.speed * std::sin(30.0 * deg);
+  EXPECT_GT(big.sliding_share, 0.9);
+  EXPECT_GT(resultant, 0.7 * law.mu_sliding(v_slide) * big.force_c.z());
+  EXPECT_LT(resultant, 1.0 * law.mu_adhesion(0.0) * big.force_c.z());
+}
+
+TEST(FTireRigs, FreeRollingResistanceIsInThePassengerRange) {
+  // Free rolling (zero drive torque) at 60 km/h on a flat road with the axle held at a 4000 N
+  // preload: the rolling-resistance coefficient -Fx/Fz must lie in 0.005..0.015 (the issue's
+  // bound, the range of passenger tires), coming only from the model's dampers, Maxwell and
+  // friction elements and the tread's rubber damping and micro-slip.
+  const Fixture f;
+  const auto model = coarse_model(f.file);
+  FTireStaticCaseOptions so;
+  so.pressure = f.pressure;
+  so.load_n = 4000.0;
+  so.steps = 4;
+  const FTireStaticCaseSummary pre = ftire_static_load_case(*model, so);
+  ASSERT_TRUE(pre.converged) << pre.message;
+  const double h = pre.touch_height_m - pre.steps.back().deflection_m;
+  const FreeRolling fr = find_free_rolling(*model, pre.final_state, h, 60.0 / 3.6, f.pressure,
+                                           0.305, FTireSimulationOptions{}, 0.8);
+  ASSERT_TRUE(fr.converged) << fr.message;
+  const double cr = -fr.force_c.x() / fr.force_c.z();
+  std::printf("free rolling at 60 km/h: c_r = %.4f, r_e = %.4f m, Fz = %.1f N\n", cr,
+              fr.rolling_radius_m, fr.force_c.z());
+  EXPECT_GT(cr, 0.005) << "rolling resistance coefficient " << cr;
+  EXPECT_LT(cr, 0.015) << "rolling resistance coefficient " << cr;
+  // the effective rolling radius lies between the loaded and the free radius
+  EXPECT_LT(fr.rolling_radius_m, model->outer_radius());
+  EXPECT_GT(fr.rolling_radius_m, h);
 }
 
 }  // namespace

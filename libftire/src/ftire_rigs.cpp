@@ -21,7 +21,8 @@ std::string CleatTestOptions::Validate() const {
   if (drum_radius_m && !(*drum_radius_m > 0.0 && std::isfinite(*drum_radius_m)))
     return "drum radius must be > 0";
   if (!(pressure > 0.0)) return "pressure must be > 0";
-  if (!(rolling_radius_m > 0.0)) return "rolling radius must be > 0";
+  if (!(rolling_radius_m >= 0.0 && std::isfinite(rolling_radius_m)))
+    return "rolling radius must be >= 0 (0: free rolling)";
   if (!(lead_in_m > 0.0)) return "lead-in must be > 0";
   if (!(duration_s >= 0.0 && std::isfinite(duration_s))) return "duration must be >= 0";
   if (!(step_s > 0.0 && step_s <= 0.01)) return "step must be in (0, 10 ms]";
@@ -34,8 +35,6 @@ CleatTestResult run_cleat_test(const FTireModel& model, const CleatTestOptions& 
   if (const std::string m = o.Validate(); !m.empty()) throw InputError("cleat test: " + m);
   CleatTestResult res;
   const double v = o.speed;
-  const double omega = v / o.rolling_radius_m;
-  res.spin_rad_s = omega;
 
   // 1. static preload, standing, on the rig's surface without the cleat
   std::unique_ptr<Road> resting;
@@ -61,6 +60,21 @@ CleatTestResult run_cleat_test(const FTireModel& model, const CleatTestOptions& 
   }
   res.axle_height_m = pre.touch_height_m - pre.steps.back().deflection_m;
   res.preload_n = pre.steps.back().force_n.z();
+  double r_e = o.rolling_radius_m;
+  if (!(r_e > 0.0)) {
+    const FreeRolling fr = find_free_rolling(model, pre.final_state, res.axle_height_m, v, o.pressure,
+                                             model.outer_radius() - pre.steps.back().deflection_m / 3.0,
+                                             o.simulation, 0.6, o.step_s);
+    if (!fr.converged) {
+      res.message = fr.message;
+      return res;
+    }
+    r_e = fr.rolling_radius_m;
+    res.rolling_resistance_n = -fr.force_c.x();
+  }
+  const double omega = v / r_e;
+  res.spin_rad_s = omega;
+  res.rolling_radius_m = r_e;
 
   // 2. the rolling run at the fixed axle height
   std::unique_ptr<Road> road;
@@ -124,6 +138,194 @@ CleatTestResult run_cleat_test(const FTireModel& model, const CleatTestOptions& 
   res.simulated_time_s = sim.state().time;
   res.converged = true;
   return res;
+}
+
+}  // namespace ftire
+
+namespace ftire {
+
+std::string SweepOptions::Validate() const {
+  if (!(speed > 0.0 && std::isfinite(speed))) return "speed must be > 0";
+  if (!(load_n > 0.0 && std::isfinite(load_n))) return "load must be > 0";
+  if (!(pressure > 0.0)) return "pressure must be > 0";
+  if (!(rolling_radius_m >= 0.0 && std::isfinite(rolling_radius_m)))
+    return "rolling radius must be >= 0 (0: free rolling)";
+  if (points.empty()) return "at least one sweep point";
+  for (double p : points) {
+    if (!std::isfinite(p)) return "sweep points must be finite";
+    if (kind == Kind::kSideForce && !(std::abs(p) < 0.5 * 3.14159265358979323846))
+      return "slip angles must lie within +-90 deg";
+    if (kind == Kind::kMuSlip && !(p > -1.0 && p < 10.0)) return "slip ratios must lie in (-1, 10)";
+  }
+  if (!(settle_m > 0.0 && average_m > 0.0)) return "settle and average lengths must be > 0";
+  if (!(step_s > 0.0 && step_s <= 0.01)) return "step must be in (0, 10 ms]";
+  return simulation.Validate();
+}
+
+SweepResult run_sweep(const FTireModel& model, const SweepOptions& o) {
+  if (const std::string m = o.Validate(); !m.empty()) throw InputError("sweep: " + m);
+  SweepResult res;
+  FTireStaticCaseOptions so;
+  so.load_case = StaticCase::kFlat;
+  so.pressure = o.pressure;
+  so.steps = 5;
+  so.load_n = o.load_n;
+  const FTireStaticCaseSummary pre = ftire_static_load_case(model, so);
+  if (!pre.converged) {
+    res.message = "static preload: " + pre.message;
+    return res;
+  }
+  const double h = pre.touch_height_m - pre.steps.back().deflection_m;
+  res.axle_height_m = h;
+  const FlatRoad road;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double v = o.speed;
+  double r_e = o.rolling_radius_m;
+  if (!(r_e > 0.0)) {
+    const FreeRolling fr = find_free_rolling(model, pre.final_state, h, v, o.pressure,
+                                             model.outer_radius() - pre.steps.back().deflection_m / 3.0,
+                                             o.simulation, 0.6, o.step_s);
+    if (!fr.converged) {
+      res.message = fr.message;
+      return res;
+    }
+    r_e = fr.rolling_radius_m;
+  }
+  res.rolling_radius_m = r_e;
+  const double duration = (o.settle_m + o.average_m) / v;
+  const long n = std::max(2L, std::lround(duration / o.step_s));
+  const long n_avg = std::max(1L, std::lround(o.average_m / v / o.step_s));
+  for (double slip : o.points) {
+    const bool side = o.kind == SweepOptions::Kind::kSideForce;
+    const double yaw = side ? slip : 0.0;
+    const double omega = side ? v / r_e : (1.0 + slip) * v / r_e;
+    const RimTrajectory trajectory = [=](double t) {
+      RimKinematics k;
+      k.pose.position = Eigen::Vector3d(v * t, 0.0, h);
+      k.pose.rotation = wheel_rotation(yaw, 0.0, omega * t);
+      k.pose.velocity = Eigen::Vector3d(v, 0.0, 0.0);
+      // spin about the yawed wheel axis
+      k.pose.angular_velocity = k.pose.rotation.col(1) * omega;
+      return k;
+    };
+    // the standing preloaded state, turned to the yaw (the belt lives in the rim frame; the tread
+    // anchors are dropped: the rolling start re-anchors every element)
+    FTireState start = pre.final_state;
+    start.time = 0.0;
+    start.tread = initial_tread_state(model.tread());
+    FTireSimulation sim(model, road, o.simulation);
+    sim.initialize(start, trajectory, o.pressure);
+    SweepPoint pt;
+    pt.slip = slip;
+    for (long k = 1; k <= n; ++k) {
+      const FTireStepSummary s = sim.step(o.step_s);
+      if (!s.converged) {
+        std::ostringstream m;
+        m << "sweep point " << slip << ": " << s.message;
+        res.message = m.str();
+        return res;
+      }
+      if (k > n - n_avg) {
+        const FTireOutput& out = sim.output();
+        pt.force_c += out.force_c / n_avg;
+        pt.moment_c += out.moment_c / n_avg;
+        if (out.elements_in_contact > 0)
+          pt.sliding_share += static_cast<double>(out.elements_sliding) / out.elements_in_contact / n_avg;
+      }
+    }
+    res.points.push_back(pt);
+  }
+  res.cpu_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.converged = true;
+  return res;
+}
+
+namespace {
+
+// Straight rolling at (V, Omega) from a standing state; means over the last 20 % of the run.
+bool straight_run(const FTireModel& model, const FTireState& standing, double h, double v,
+                  double omega, double pressure, const FTireSimulationOptions& sim_options,
+                  double run_m, double step_s, Eigen::Vector3d& force, Eigen::Vector3d& moment,
+                  std::string& message) {
+  const FlatRoad road;
+  const RimTrajectory trajectory = [=](double t) {
+    RimKinematics k;
+    k.pose.position = Eigen::Vector3d(v * t, 0.0, h);
+    k.pose.rotation = wheel_rotation(0.0, 0.0, omega * t);
+    k.pose.velocity = Eigen::Vector3d(v, 0.0, 0.0);
+    k.pose.angular_velocity = Eigen::Vector3d(0.0, omega, 0.0);
+    return k;
+  };
+  FTireState start = standing;
+  start.time = 0.0;
+  start.tread = initial_tread_state(model.tread());
+  FTireSimulation sim(model, road, sim_options);
+  sim.initialize(start, trajectory, pressure);
+  const long n = std::max(5L, std::lround(run_m / v / step_s));
+  const long n_avg = std::max(1L, n / 5);
+  force.setZero();
+  moment.setZero();
+  for (long k = 1; k <= n; ++k) {
+    const FTireStepSummary s = sim.step(step_s);
+    if (!s.converged) {
+      message = s.message;
+      return false;
+    }
+    if (k > n - n_avg) {
+      force += sim.output().force_c / n_avg;
+      moment += sim.output().moment_c / n_avg;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+FreeRolling find_free_rolling(const FTireModel& model, const FTireState& standing, double height,
+                              double speed, double pressure, double r_guess,
+                              const FTireSimulationOptions& simulation, double run_m,
+                              double step_s) {
+  FreeRolling fr;
+  double w0 = speed / r_guess, w1 = speed / (0.99 * r_guess);
+  Eigen::Vector3d f0, m0, f1, m1;
+  std::string msg;
+  if (!straight_run(model, standing, height, speed, w0, pressure, simulation, run_m, step_s, f0, m0, msg)) {
+    fr.message = "free rolling run: " + msg;
+    return fr;
+  }
+  ++fr.runs;
+  for (int it = 0; it < 4; ++it) {
+    if (!straight_run(model, standing, height, speed, w1, pressure, simulation, run_m, step_s, f1, m1, msg)) {
+      fr.message = "free rolling run: " + msg;
+      return fr;
+    }
+    ++fr.runs;
+    // M_y is close to linear in Omega near free rolling (the longitudinal slip stiffness)
+    const double tol = 1e-3 * std::max(1.0, std::abs(f1.z())) * 0.3;  // [N m] ~ 1e-3 Fz r
+    if (std::abs(m1.y()) <= tol || m1.y() == m0.y()) {
+      fr.converged = std::abs(m1.y()) <= tol;
+      break;
+    }
+    const double w2 = w1 - m1.y() * (w1 - w0) / (m1.y() - m0.y());
+    w0 = w1;
+    m0 = m1;
+    f0 = f1;
+    w1 = w2;
+  }
+  if (!fr.converged) {
+    const double tol = 1e-3 * std::max(1.0, std::abs(f1.z())) * 0.3;
+    fr.converged = std::abs(m1.y()) <= tol;
+  }
+  if (!fr.converged) {
+    std::ostringstream m;
+    m << "free rolling not found: M_y = " << m1.y() << " N m after " << fr.runs << " runs";
+    fr.message = m.str();
+  }
+  fr.spin_rad_s = w1;
+  fr.rolling_radius_m = speed / w1;
+  fr.force_c = f1;
+  fr.moment_c = m1;
+  return fr;
 }
 
 }  // namespace ftire

@@ -1,4 +1,4 @@
-# ftire-sim static and cleat on the shipped default tire (hand-parameterized internal data): the
+# ftire-sim static, cleat and sweep on the shipped default tire (hand-parameterized internal data): the
 # table, JSON and CSV of a small flat case and a short cleat run; bad input exits 1 and writes
 # nothing; TYDEX output is not there yet (exit 2).
 source "$(dirname "$0")/lib.bash"
@@ -59,4 +59,16 @@ expect_none "$tmp/bad7.json" "not a cleat"
 expect_rc 2 "tydex" -- "$sim" cleat "$tire" --speed 10 --load 3000 --cleat 20x10 --tydex "$tmp/t.tdx"
 expect_grep "$tmp/err" "not implemented yet" "TYDEX says it is not implemented"
 expect_none "$tmp/t.tdx" "tydex"
+
+# ---- sweep: one side-force point (free rolling found first), JSON keys; bad kind exits 1
+expect_rc 0 "sweep" -- "$sim" sweep "$tire" --kind side-force --load 3000 --speed 10 --range=2deg:2deg:1deg \
+  --json "$tmp/sweep.json" --csv "$tmp/sweep.csv"
+for key in '"kind": "side-force"' '"slip_angle_rad"' '"fy_n"' '"mz_nm"' '"rolling_radius_m"'; do
+  expect_grep "$tmp/sweep.json" "$key" "sweep JSON has $key"
+done
+expect_grep "$tmp/out" "tan(alpha) = -v_y / v_x" "the sweep states its slip-angle convention"
+expect_rc 1 "bad sweep kind" -- "$sim" sweep "$tire" --kind sideways --load 3000 --speed 10 --json "$tmp/bad8.json"
+expect_none "$tmp/bad8.json" "bad sweep kind"
+expect_rc 1 "bad range" -- "$sim" sweep "$tire" --kind mu-slip --load 3000 --speed 10 --range 0.1:0.2 --json "$tmp/bad9.json"
+expect_none "$tmp/bad9.json" "bad range"
 finish
