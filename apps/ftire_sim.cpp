@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <map>
 #include <variant>
 
 #include "app.h"
@@ -19,6 +20,7 @@
 #include "ftire/error.h"
 #include "ftire/ftire_model.h"
 #include "ftire/ftire_rigs.h"
+#include "ftire/ftire_scenario.h"
 #include "ftire/ftire_static.h"
 #include "ftire/road.h"
 #include "ftire/sha256.h"
@@ -520,6 +522,71 @@ int run_sweep(const ftire::app::CommonOptions& common, const SweepCliOptions& sc
   return 0;
 }
 
+
+// ---- run -------------------------------------------------------------------------------------
+
+struct RunCliOptions {
+  std::string tire, scenario, csv, json;
+};
+
+int run_scenario_cli(const ftire::app::CommonOptions& common, const RunCliOptions& rc) {
+  const ftire::Scenario sc = ftire::read_scenario_file(rc.scenario);
+  const LoadedTire t = load_tire(rc.tire);
+  const std::vector<std::string> inputs = {rc.tire, rc.scenario};
+  ftire::ensure_not_an_input(rc.csv, inputs);
+  ftire::ensure_not_an_input(rc.json, inputs);
+  ftire::FTireSimulationOptions so;
+  so.max_rim_rotation_per_step = t.file.basic.discretization.max_rim_rotation_per_step;
+  ftire::app::log(common, "scenario " + rc.scenario + ": " + ftire::format_display(sc.duration, 4) + " s in steps of " +
+                              ftire::format_display(sc.step * 1e3, 4) + " ms on a road of type " +
+                              ftire::road_type_name(sc.road));
+  const ftire::ScenarioResult r = ftire::run_scenario(*t.model, sc, t.file.basic.operating.nominal_pressure, so);
+  if (!r.converged) throw ftire::NumericalError("ftire-sim run: " + r.message);
+  const double simulated = r.channels.at("time").back();
+  std::ostringstream out;
+  out << "FTire run: " << t.file.basic.identification.size << ", scenario " << rc.scenario << "\n  "
+      << r.channels.at("time").size() - 1 << " steps, " << r.substeps << " substeps; " << fixed(simulated, 4)
+      << " s simulated in " << fixed(r.cpu_time_s, 3) << " s (real-time factor "
+      << ftire::format_display(simulated > 0 ? r.cpu_time_s / simulated : 0.0, 3) << ")\n";
+  for (const std::string& c : sc.outputs) {
+    const auto& v = r.channels.at(c);
+    double lo = v.front(), hi = v.front();
+    for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
+    out << "  " << pad_left(c, 20) << "  " << ftire::format_display(lo, 6) << " .. " << ftire::format_display(hi, 6)
+        << "\n";
+  }
+  std::fputs(out.str().c_str(), stdout);
+  std::map<std::string, std::string> unit;
+  for (const auto& [name, u] : ftire::scenario_channel_names()) unit[name] = u;
+  if (!rc.csv.empty()) {
+    std::vector<ftire::CsvColumn> cols = {{"time", "s", r.channels.at("time")}};
+    for (const std::string& c : sc.outputs) cols.push_back({c, unit[c], r.channels.at(c)});
+    ftire::write_file_atomic(rc.csv, [&](std::ostream& os) { ftire::write_csv(os, cols); }, inputs);
+  }
+  if (!rc.json.empty()) {
+    Json j = Json::object();
+    j.set("scenario", rc.scenario);
+    j.set("simulated_time_s", simulated);
+    j.set("cpu_time_s", r.cpu_time_s);
+    j.set("real_time_factor", simulated > 0 ? r.cpu_time_s / simulated : 0.0);
+    Json ch = Json::object();
+    ch.set("time_s", Json(r.channels.at("time")));
+    for (const std::string& c : sc.outputs) {
+      std::string key = c;
+      const std::string& u = unit[c];
+      if (u == "N") key += "_n";
+      else if (u == "N m") key += "_nm";
+      else if (u == "m") key += "_m";
+      else if (u == "m^2") key += "_m2";
+      else if (u == "Pa") key += "_pa";
+      ch.set(key, Json(r.channels.at(c)));
+    }
+    j.set("channels", std::move(ch));
+    ftire::app::write_json(rc.json, j, inputs);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -543,7 +610,6 @@ int main(int argc, char** argv) {
   };
   const Sub pending[] = {
       {"info", "Internal (preprocessed) data of a tire data file and how well each target is met"},
-      {"run", "A scenario file: rim motion tables, road, output channels"},
       {"modal", "Modes of the linearized FTire model"},
       {"transfer", "Transfer functions of the linearized FTire model"},
   };
@@ -576,6 +642,20 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000))->capture_default_str();
   stat->add_option("--csv", st.csv, "Write the steps as CSV to this file");
   stat->add_option("--json", st.json, "Write the steps as JSON to this file");
+
+  RunCliOptions rn;
+  auto* run = app.add_subcommand(
+      "run",
+      "Run a scenario file (docs/ftire-tread.md, \"Scenarios\"): a road (cleat SPEC, road file or inline),\n"
+      "the rim motion as tables over time (x, y, z [m], camber, yaw [rad], spin rate [rad/s]; world frame: x\n"
+      "forward, y left, z up, road at z = 0), the pressure (constant or a table), duration and step, the output\n"
+      "channels (forces of the tire on the rim, C-axis, moments about its centre [N, N m], contact data).\n"
+      "Sample run: ftire-sim run designs/205_55R16/ftire.yaml --scenario designs/205_55R16/scenarios/cleat.yaml "
+      "--csv run.csv");
+  run->add_option("TIRE", rn.tire, "Tire data file with internal data")->required();
+  run->add_option("--scenario", rn.scenario, "Scenario YAML file")->required();
+  run->add_option("--csv", rn.csv, "Write the channels as CSV");
+  run->add_option("--json", rn.json, "Write the channels as JSON");
 
   SweepCliOptions sw;
   auto* sweep = app.add_subcommand(
@@ -647,6 +727,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand(stat)) return run_static(common, st);
     if (app.got_subcommand(cleat)) return run_cleat(common, cl);
     if (app.got_subcommand(sweep)) return run_sweep(common, sw);
+    if (app.got_subcommand(run)) return run_scenario_cli(common, rn);
     if (app.got_subcommand(size)) return run_size(designation, json_path);
     return 0;
   });

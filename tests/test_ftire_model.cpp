@@ -10,7 +10,9 @@
 #include "ftire/friction.h"
 #include "ftire/ftire_model.h"
 #include "ftire/ftire_rigs.h"
+#include "ftire/ftire_scenario.h"
 #include "ftire/ftire_static.h"
+#include "ftire/error.h"
 #include "ftire/tire_data.h"
 
 namespace {
@@ -230,6 +232,50 @@ TEST(FTireRigs, FreeRollingResistanceIsInThePassengerRange) {
   // the effective rolling radius lies between the loaded and the free radius
   EXPECT_LT(fr.rolling_radius_m, model->outer_radius());
   EXPECT_GT(fr.rolling_radius_m, h);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(FTireScenario, StandingScenarioKeepsTheStaticForce) {
+  // A scenario whose rim stands still at 300 mm, started in static equilibrium: the dynamic run
+  // must stay at the static force. It does up to a small start transient (~80 Hz, decaying; seen
+  // at 0.5-1 % and not yet explained) that lets the belt's radial spring-friction elements slip
+  // and settle elsewhere within their hysteresis band: +-F_f per node over the ~15 loaded nodes,
+  // about 1.6 % of Fz here. So 2 %: within the band, but it would catch a lost equilibrium.
+  const Fixture f;
+  const auto model = coarse_model(f.file);
+  const Scenario s = read_scenario_string(
+      "road: {type: flat}\nduration: 0.01 s\nstep: 0.5 ms\nrim: {time: [0, 0.01], x: [0, 0], "
+      "z: [0.3, 0.3], spin_rate: [0, 0]}\noutputs: [fz, fx]\n",
+      "<standing>");
+  const ScenarioResult r = run_scenario(*model, s, f.pressure, FTireSimulationOptions{});
+  ASSERT_TRUE(r.converged) << r.message;
+  const std::vector<double>& fz = r.channels.at("fz");
+  ASSERT_EQ(fz.size(), 21u);
+  EXPECT_GT(fz.front(), 3000.0);
+  EXPECT_NEAR(fz.back(), fz.front(), 2e-2 * fz.front());
+}
+
+TEST(FTireScenario, BadFilesNameTheKey) {
+  const auto error_of = [](const std::string& text) {
+    try {
+      read_scenario_string(text, "s.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string rim = "rim: {time: [0, 1], x: [0, 1], z: [0.3, 0.3], spin_rate: [0, 0]}\n";
+  EXPECT_NE(error_of("duration: 1 s\n" + rim + "colour: red\n").find("colour"), std::string::npos);
+  EXPECT_NE(error_of("duration: 2 s\n" + rim).find("rim.time"), std::string::npos);  // not covered
+  EXPECT_NE(error_of("duration: 1 s\nrim: {time: [0, 1], x: [0], z: [0.3, 0.3], spin_rate: [0, 0]}\n")
+                .find("rim.x"),
+            std::string::npos);
+  EXPECT_NE(error_of("duration: 1 kg\n" + rim).find("duration"), std::string::npos);
+  EXPECT_NE(error_of("duration: 1 s\n" + rim + "outputs: [fz, speed]\n").find("outputs"),
+            std::string::npos);
 }
 
 }  // namespace

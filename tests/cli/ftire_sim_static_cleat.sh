@@ -1,4 +1,4 @@
-# ftire-sim static, cleat and sweep on the shipped default tire (hand-parameterized internal data): the
+# ftire-sim static, cleat, sweep and run on the shipped default tire (hand-parameterized internal data): the
 # table, JSON and CSV of a small flat case and a short cleat run; bad input exits 1 and writes
 # nothing; TYDEX output is not there yet (exit 2).
 source "$(dirname "$0")/lib.bash"
@@ -71,4 +71,16 @@ expect_rc 1 "bad sweep kind" -- "$sim" sweep "$tire" --kind sideways --load 3000
 expect_none "$tmp/bad8.json" "bad sweep kind"
 expect_rc 1 "bad range" -- "$sim" sweep "$tire" --kind mu-slip --load 3000 --speed 10 --range 0.1:0.2 --json "$tmp/bad9.json"
 expect_none "$tmp/bad9.json" "bad range"
+
+# ---- run: the shipped scenario (shortened), channels; a bad scenario exits 1
+sed 's/^duration: .*/duration: 0.01 s/' "$FTIRE_SOURCE_DIR/designs/205_55R16/scenarios/cleat.yaml" > "$tmp/short.yaml"
+expect_rc 0 "run" -- "$sim" run "$tire" --scenario "$tmp/short.yaml" --json "$tmp/run.json" --csv "$tmp/run.csv"
+for key in '"channels"' '"time_s"' '"fz_n"' '"pressure_pa"' '"real_time_factor"'; do
+  expect_grep "$tmp/run.json" "$key" "run JSON has $key"
+done
+expect_grep "$tmp/run.csv" "^time \[s\],x \[m\],fx \[N\]" "the run CSV header"
+printf 'duration: 1 s\nrim: {time: [0, 1], x: [0, 1], z: [0.3, 0.3], spin_rate: [0, 0]}\ncolour: red\n' > "$tmp/bad.yaml"
+expect_rc 1 "bad scenario" -- "$sim" run "$tire" --scenario "$tmp/bad.yaml" --json "$tmp/bad10.json"
+expect_grep "$tmp/err" "colour" "the error names the unknown key"
+expect_none "$tmp/bad10.json" "bad scenario"
 finish

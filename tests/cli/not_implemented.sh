@@ -5,6 +5,6 @@ check() {
   expect_grep "$tmp/err" "not implemented yet" "$* says it is not implemented"
   if [ -e "$tmp/result.json" ]; then fails=$((fails + 1)); echo "FAIL: $* wrote output"; fi
 }
-for sub in info run modal transfer; do check ftire-sim "$sub" x; done
+for sub in info modal transfer; do check ftire-sim "$sub" x; done
 check ftire-fit x
 finish

@@ -86,7 +86,15 @@ struct FTireOutput {
 };
 
 struct FTireSimulationOptions {
-  BeltIntegratorOptions integrator;
+  /// The belt's generalized-alpha step; FTire's default spectral radius is 0.8 (DESIGN.md
+  /// section 6): the contact forces switch element by element as the tread enters and leaves
+  /// the patch, and some numerical damping of the highest frequencies keeps those switches from
+  /// ringing (rho_inf = 1, the trapezoidal rule, is available).
+  BeltIntegratorOptions integrator = [] {
+    BeltIntegratorOptions o;
+    o.spectral_radius = 0.8;
+    return o;
+  }();
   /// [rad] > 0: a step whose rim spin angle exceeds this is split into equal substeps
   double max_rim_rotation_per_step = 0.017453292519943295;
   double gravity = 9.81;  ///< [m/s^2] >= 0, along -z of the world
