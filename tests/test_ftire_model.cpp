@@ -239,11 +239,10 @@ TEST(FTireRigs, FreeRollingResistanceIsInThePassengerRange) {
 namespace {
 
 TEST(FTireScenario, StandingScenarioKeepsTheStaticForce) {
-  // A scenario whose rim stands still at 300 mm, started in static equilibrium: the dynamic run
-  // must stay at the static force. It does up to a small start transient (~80 Hz, decaying; seen
-  // at 0.5-1 % and not yet explained) that lets the belt's radial spring-friction elements slip
-  // and settle elsewhere within their hysteresis band: +-F_f per node over the ~15 loaded nodes,
-  // about 1.6 % of Fz here. So 2 %: within the band, but it would catch a lost equilibrium.
+  // A scenario whose rim stands still at 300 mm, started in static equilibrium: the start is an
+  // equilibrium of the dynamic model too (no gravity in either), so the force holds to the
+  // static solver's tolerance plus what the Maxwell elements and dampers see of round-off rates:
+  // 1e-6 of Fz.
   const Fixture f;
   const auto model = coarse_model(f.file);
   const Scenario s = read_scenario_string(
@@ -255,7 +254,7 @@ TEST(FTireScenario, StandingScenarioKeepsTheStaticForce) {
   const std::vector<double>& fz = r.channels.at("fz");
   ASSERT_EQ(fz.size(), 21u);
   EXPECT_GT(fz.front(), 3000.0);
-  EXPECT_NEAR(fz.back(), fz.front(), 2e-2 * fz.front());
+  EXPECT_NEAR(fz.back(), fz.front(), 1e-6 * fz.front());
 }
 
 TEST(FTireScenario, BadFilesNameTheKey) {

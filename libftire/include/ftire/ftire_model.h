@@ -97,7 +97,9 @@ struct FTireSimulationOptions {
   }();
   /// [rad] > 0: a step whose rim spin angle exceeds this is split into equal substeps
   double max_rim_rotation_per_step = 0.017453292519943295;
-  double gravity = 9.81;  ///< [m/s^2] >= 0, along -z of the world
+  /// [m/s^2] >= 0 along -z of the world, on the belt mass. 0 by default, as a rig's tared hub
+  /// measurement and the static solver (which has none); 9.81 for a vehicle simulation.
+  double gravity = 0.0;
   std::string Validate() const;
 };
 
