@@ -1,5 +1,5 @@
 # thin command-line front ends: parse (CLI11), call the libraries, print. No physics here.
-add_library(ftire_app_common STATIC common/app.cpp)
+add_library(ftire_app_common STATIC common/app.cpp common/static_output.cpp)
 target_include_directories(ftire_app_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
 target_link_libraries(ftire_app_common PUBLIC ftire::ftire CLI11::CLI11 PRIVATE ftire_build_flags)
 

@@ -15,6 +15,7 @@
 #include <variant>
 
 #include "app.h"
+#include "static_output.h"
 #include "ftire/atomic_file.h"
 #include "ftire/csv.h"
 #include "ftire/error.h"
@@ -230,42 +231,20 @@ int run_static(const ftire::app::CommonOptions& common, const StaticCliOptions& 
   out << "FTire/static: " << t.file.basic.identification.size << ", case " << name << ", " << pressure_text(o.pressure)
       << "\n  " << t.model->belt().node_count() << " belt segments, " << t.model->tread().element_count()
       << " contact elements; d = 0 at rim height " << fixed(1e3 * res.touch_height_m, 2) << " mm\n"
-      << "  forces of the road on the tire and moments about the wheel centre, C-axis (x forward, y left, z up)\n\n"
-      << pad_left("step", 5) << pad_left("d [mm]", 9) << pad_left("Fx [N]", 10) << pad_left("Fy [N]", 10)
-      << pad_left("Fz [N]", 10) << pad_left("Mx [N m]", 10) << pad_left("My [N m]", 10) << pad_left("Mz [N m]", 10)
-      << pad_left(torsion ? "turn [deg]" : "travel [mm]", 12) << pad_left("area [cm^2]", 12)
-      << pad_left("length [mm]", 12) << pad_left("width [mm]", 11) << pad_left("p_peak [kPa]", 13) << "\n";
-  for (size_t i = 0; i < res.steps.size(); ++i) {
-    const auto& r = res.steps[i];
-    out << pad_left(std::to_string(i + 1), 5) << pad_left(fixed(1e3 * r.deflection_m, 3), 9)
-        << pad_left(fixed(r.force_n.x(), 1), 10) << pad_left(fixed(r.force_n.y(), 1), 10)
-        << pad_left(fixed(r.force_n.z(), 1), 10) << pad_left(fixed(r.moment_nm.x(), 2), 10)
-        << pad_left(fixed(r.moment_nm.y(), 2), 10) << pad_left(fixed(r.moment_nm.z(), 2), 10)
-        << pad_left(torsion ? fixed(r.rotation_rad * 180.0 / std::numbers::pi, 3) : fixed(1e3 * r.displacement_m, 3), 12)
-        << pad_left(fixed(1e4 * r.contact_area_m2, 1), 12) << pad_left(fixed(1e3 * r.footprint_length_m, 1), 12)
-        << pad_left(fixed(1e3 * r.footprint_width_m, 1), 11) << pad_left(fixed(1e-3 * r.peak_pressure_pa, 1), 13)
-        << "\n";
-  }
+      << "  forces of the road on the tire and moments about the wheel centre, C-axis (x forward, y left, z up)\n\n";
+  std::vector<ftire::app::StaticRow> rows;
+  for (const auto& r : res.steps)
+    rows.push_back({r.tangential, r.deflection_m, r.displacement_m, r.rotation_rad, r.force_n, r.moment_nm,
+                    r.contact_area_m2, r.footprint_length_m, r.footprint_width_m, r.peak_pressure_pa,
+                    r.newton_iterations});
+  out << ftire::app::static_table(rows, torsion);
   if (const double kz = res.vertical_stiffness_n_m(); kz > 0.0)
     out << "\n  vertical stiffness dFz/dd over the last vertical step: " << ftire::format_display(kz * 1e-3, 4)
         << " N/mm\n";
   std::fputs(out.str().c_str(), stdout);
 
   if (!sc.csv.empty()) {
-    std::vector<ftire::CsvColumn> cols = {
-        {"step", "-", {}},         {"tangential", "-", {}},  {"deflection", "m", {}},
-        {"fx", "N", {}},           {"fy", "N", {}},          {"fz", "N", {}},
-        {"mx", "N m", {}},         {"my", "N m", {}},        {"mz", "N m", {}},
-        {"displacement", "m", {}}, {"rotation", "rad", {}},  {"contact_area", "m^2", {}},
-        {"footprint_length", "m", {}}, {"footprint_width", "m", {}}, {"peak_pressure", "Pa", {}}};
-    for (size_t i = 0; i < res.steps.size(); ++i) {
-      const auto& r = res.steps[i];
-      const double v[] = {static_cast<double>(i + 1), r.tangential ? 1.0 : 0.0, r.deflection_m, r.force_n.x(),
-                          r.force_n.y(), r.force_n.z(), r.moment_nm.x(), r.moment_nm.y(), r.moment_nm.z(),
-                          r.displacement_m, r.rotation_rad, r.contact_area_m2, r.footprint_length_m,
-                          r.footprint_width_m, r.peak_pressure_pa};
-      for (size_t j = 0; j < cols.size(); ++j) cols[j].values.push_back(v[j]);
-    }
+    const std::vector<ftire::CsvColumn> cols = ftire::app::static_csv(rows);
     ftire::write_file_atomic(sc.csv, [&](std::ostream& os) { ftire::write_csv(os, cols); }, inputs);
   }
   if (!sc.json.empty()) {
@@ -278,24 +257,9 @@ int run_static(const ftire::app::CommonOptions& common, const StaticCliOptions& 
     j.set("contact_elements", t.model->tread().element_count());
     j.set("vertical_stiffness_n_per_m", res.vertical_stiffness_n_m());
     Json steps = Json::array();
-    for (const auto& r : res.steps) {
-      Json js = Json::object();
-      js.set("stage", r.tangential ? "tangential" : "vertical");
-      js.set("deflection_m", r.deflection_m);
-      js.set("fx_n", r.force_n.x());
-      js.set("fy_n", r.force_n.y());
-      js.set("fz_n", r.force_n.z());
-      js.set("mx_nm", r.moment_nm.x());
-      js.set("my_nm", r.moment_nm.y());
-      js.set("mz_nm", r.moment_nm.z());
-      if (torsion) js.set("rotation_rad", r.rotation_rad);
-      else js.set("displacement_m", r.displacement_m);
-      js.set("contact_area_m2", r.contact_area_m2);
-      js.set("footprint_length_m", r.footprint_length_m);
-      js.set("footprint_width_m", r.footprint_width_m);
-      js.set("peak_pressure_pa", r.peak_pressure_pa);
-      js.set("elements_in_contact", r.elements_in_contact);
-      js.set("newton_iterations", r.newton_iterations);
+    for (size_t k = 0; k < res.steps.size(); ++k) {
+      Json js = ftire::app::static_step_json(rows[k], torsion);
+      js.set("elements_in_contact", res.steps[k].elements_in_contact);
       steps.push(std::move(js));
     }
     j.set("steps", std::move(steps));
