@@ -439,15 +439,15 @@ int run_sweep(const ftire::app::CommonOptions& common, const SweepCliOptions& sc
       << (side ? "; slip angle tan(alpha) = -v_y / v_x" : "; slip ratio kappa = Omega r_e / V - 1") << "\n\n"
       << pad_left(side ? "alpha [deg]" : "kappa [-]", 12) << pad_left("Fx [N]", 10) << pad_left("Fy [N]", 10)
       << pad_left("Fz [N]", 10) << pad_left("Mx [N m]", 10) << pad_left("My [N m]", 10) << pad_left("Mz [N m]", 10)
-      << pad_left("sliding", 9) << "\n";
+      << pad_left("sliding", 9) << pad_left("relax [mm]", 12) << "\n";
   for (const auto& p : r.points)
     out << pad_left(side ? fixed(p.slip * 180.0 / std::numbers::pi, 2) : fixed(p.slip, 3), 12)
         << pad_left(fixed(p.force_c.x(), 1), 10) << pad_left(fixed(p.force_c.y(), 1), 10)
         << pad_left(fixed(p.force_c.z(), 1), 10) << pad_left(fixed(p.moment_c.x(), 2), 10)
         << pad_left(fixed(p.moment_c.y(), 2), 10) << pad_left(fixed(p.moment_c.z(), 2), 10)
-        << pad_left(fixed(p.sliding_share, 3), 9) << "\n";
+        << pad_left(fixed(p.sliding_share, 3), 9) << pad_left(fixed(1e3 * p.relaxation_length_m, 1), 12) << "\n";
   std::fputs(out.str().c_str(), stdout);
-  std::vector<double> slip, fx, fy, fz, mx, my, mz, sl;
+  std::vector<double> slip, fx, fy, fz, mx, my, mz, sl, relax;
   for (const auto& p : r.points) {
     slip.push_back(p.slip);
     fx.push_back(p.force_c.x());
@@ -457,11 +457,13 @@ int run_sweep(const ftire::app::CommonOptions& common, const SweepCliOptions& sc
     my.push_back(p.moment_c.y());
     mz.push_back(p.moment_c.z());
     sl.push_back(p.sliding_share);
+    relax.push_back(p.relaxation_length_m);
   }
   if (!sc.csv.empty()) {
     const std::vector<ftire::CsvColumn> cols = {
         {side ? "slip_angle" : "slip_ratio", side ? "rad" : "-", slip}, {"fx", "N", fx}, {"fy", "N", fy},
-        {"fz", "N", fz}, {"mx", "N m", mx}, {"my", "N m", my}, {"mz", "N m", mz}, {"sliding_share", "-", sl}};
+        {"fz", "N", fz}, {"mx", "N m", mx}, {"my", "N m", my}, {"mz", "N m", mz}, {"sliding_share", "-", sl},
+        {"relaxation_length", "m", relax}};
     ftire::write_file_atomic(sc.csv, [&](std::ostream& os) { ftire::write_csv(os, cols); }, inputs);
   }
   if (!sc.json.empty()) {
@@ -480,6 +482,7 @@ int run_sweep(const ftire::app::CommonOptions& common, const SweepCliOptions& sc
     j.set("my_nm", Json(my));
     j.set("mz_nm", Json(mz));
     j.set("sliding_share", Json(sl));
+    j.set("relaxation_length_m", Json(relax));
     j.set("cpu_time_s", r.cpu_time_s);
     ftire::app::write_json(sc.json, j, inputs);
   }
@@ -628,7 +631,8 @@ int main(int argc, char** argv) {
       "each point it rolls at --speed on a flat road until steady (0.8 m) and the forces are averaged over\n"
       "0.2 m. side-force: the wheel is yawed by the slip angle (tan alpha = -v_y / v_x, points in rad or\n"
       "with a unit, default -8deg:8deg:2deg) -> Fy(alpha), Mz(alpha); mu-slip: spin (1 + kappa) V / r_e\n"
-      "(default -0.2:0.2:0.05) -> Fx(kappa). Forces of the tire on the rim, C-axis [N, N m].\n"
+      "(default -0.2:0.2:0.05) -> Fx(kappa). Forces of the tire on the rim, C-axis [N, N m], and the\n"
+      "relaxation length: the distance rolled until the force reaches 1 - 1/e of its steady value.\n"
       "Sample run: ftire-sim sweep designs/205_55R16/ftire.yaml --kind side-force --load \"4000 N\" "
       "--speed \"36 km/h\" --range=-4deg:4deg:2deg");
   sweep->add_option("TIRE", sw.tire, "Tire data file with internal data")->required();

@@ -217,6 +217,8 @@ SweepResult run_sweep(const FTireModel& model, const SweepOptions& o) {
     sim.initialize(start, trajectory, o.pressure);
     SweepPoint pt;
     pt.slip = slip;
+    std::vector<double> history;  // the force of the sweep's kind per step
+    history.reserve(static_cast<std::size_t>(n));
     for (long k = 1; k <= n; ++k) {
       const FTireStepSummary s = sim.step(o.step_s);
       if (!s.converged) {
@@ -225,6 +227,7 @@ SweepResult run_sweep(const FTireModel& model, const SweepOptions& o) {
         res.message = m.str();
         return res;
       }
+      history.push_back(side ? sim.output().force_c.y() : sim.output().force_c.x());
       if (k > n - n_avg) {
         const FTireOutput& out = sim.output();
         pt.force_c += out.force_c / n_avg;
@@ -232,6 +235,18 @@ SweepResult run_sweep(const FTireModel& model, const SweepOptions& o) {
         if (out.elements_in_contact > 0)
           pt.sliding_share += static_cast<double>(out.elements_sliding) / out.elements_in_contact / n_avg;
       }
+    }
+    const double steady = side ? pt.force_c.y() : pt.force_c.x();
+    if (std::abs(steady) > 1e-3 * o.load_n) {
+      const double target = (1.0 - std::exp(-1.0)) * steady;
+      for (std::size_t k = 0; k < history.size(); ++k)
+        if ((steady > 0.0 && history[k] >= target) || (steady < 0.0 && history[k] <= target)) {
+          // linear interpolation between the steps around the crossing
+          const double prev = k > 0 ? history[k - 1] : 0.0;
+          const double frac = (target - prev) / (history[k] - prev);
+          pt.relaxation_length_m = v * o.step_s * (static_cast<double>(k) + frac);
+          break;
+        }
     }
     res.points.push_back(pt);
   }

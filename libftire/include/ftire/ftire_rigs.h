@@ -86,6 +86,10 @@ struct SweepPoint {
   Eigen::Vector3d force_c = Eigen::Vector3d::Zero();   ///< [N] mean, tire on rim, C-axis
   Eigen::Vector3d moment_c = Eigen::Vector3d::Zero();  ///< [N m] mean, about the rim centre
   double sliding_share = 0.0;  ///< [-] of the elements in contact, mean over the window
+  /// [m] relaxation length: the distance rolled until the force (Fy for side force, Fx for
+  /// mu-slip) first reaches 1 - 1/e of its steady value, from the slip applied at once at the
+  /// start of the run (a first-order lag's time constant times V); 0 if the force is ~0
+  double relaxation_length_m = 0.0;
 };
 
 struct SweepResult {
