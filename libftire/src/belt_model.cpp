@@ -124,6 +124,17 @@ Vector3d tangent(double theta) { return {std::cos(theta), 0.0, -std::sin(theta)}
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
+// Power [W] of the Maxwell damper and the friction slider of one element over a step of length
+// h [s] from `before` to `after`: c_m q_m_dot^2 + F_f |s_dot| with the rates the state changes
+// over h (a slipping slider carries exactly F_f); zero for a frozen or relaxed step.
+double internal_state_power(const RimElementLaw& law, const RimElementState& before,
+                            const RimElementState& after, double h) {
+  if (!(h > 0.0 && std::isfinite(h))) return 0.0;
+  const double qm_dot = (after.maxwell - before.maxwell) / h;
+  return law.maxwell_damping * qm_dot * qm_dot +
+         law.friction_force * std::abs(after.slip - before.slip) / h;
+}
+
 template <class Block>
 void add_block(Triplets& t, const int* rows, int n_rows, const int* cols, int n_cols,
                const Block& b) {
@@ -274,6 +285,7 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
   out.force = Eigen::VectorXd::Zero(ndof);
   out.rim.resize(previous.rim.size());
   out.energy = BeltEnergy{};
+  out.dissipation_power = 0.0;
   out.rim_force.setZero();
   out.rim_moment.setZero();
   Triplets tk, tc;
@@ -329,6 +341,10 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
       react(pi, nr.force, 0.0, theta);
       out.rim[e] = nr.scalar.state;
       out.energy.elastic += nr.scalar.energy;
+      // damper power c (g . v)^2 = v^T (-df/dv) v, plus Maxwell damper and friction slider
+      out.dissipation_power += -vi.dot(nr.dforce_dv * vi) +
+                               internal_state_power(laws[d], previous.rim[e], nr.scalar.state,
+                                                    time_step);
       if (with_jacobians) {
         add_block(tk, ti, 3, ti, 3, nr.dforce_dp);
         add_block(tc, ti, 3, ti, 3, nr.dforce_dv);
@@ -346,6 +362,7 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
       if (d == 3) react(pi, Vector3d::Zero(), -st.force, theta);
       out.rim[e] = st.state;
       out.energy.elastic += st.energy;
+      out.dissipation_power += st.dforce_drate * v(k) * v(k);
       if (with_jacobians) {
         tk.emplace_back(k, k, -st.dforce_dd);
         tc.emplace_back(k, k, -st.dforce_drate);
@@ -368,6 +385,7 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
         for (int a = 0; a < 4; ++a) out.force(fi[a]) += fl.force_u(a);
         out.energy.elastic += fl.energy;
         react(pi, Vector3d(fl.force_u(0), 0.0, fl.force_u(1)), fl.force_u(2), theta);
+        out.dissipation_power += -ud.dot(fl.dforce_dv * ud);  // c g_dot^2 while engaged
         jk += fl.dforce_du;
         jc += fl.dforce_dv;
       }

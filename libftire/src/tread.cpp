@@ -298,6 +298,7 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
   out.total_moment.setZero();
   out.elements_in_contact = out.elements_sliding = out.elements_tested = 0;
   out.contact_area = out.peak_pressure = out.friction_power = 0.0;
+  out.damping_power = out.clipped_normal_power = 0.0;
   out.patch_min.setConstant(std::numeric_limits<double>::infinity());
   out.patch_max.setConstant(-std::numeric_limits<double>::infinity());
   std::vector<Eigen::Triplet<double>> tk, tc;
@@ -365,9 +366,15 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
     Eigen::RowVector3d dfn_dx = -e.normal_stiffness * nr.transpose();
     Eigen::RowVector3d dfn_dv = -cn * nr.transpose();
     if (fn <= 0.0) {  // separating faster than the rubber recovers: touching, no force
+      // the spring's energy k_n delta^2 / 2 falls while no force does work: a loss of the law
+      if (!quasi_static)
+        out.clipped_normal_power +=
+            e.normal_stiffness * penetration * std::max(0.0, -penetration_rate);
       fn = 0.0;
       dfn_dx.setZero();
       dfn_dv.setZero();
+    } else {
+      out.damping_power += cn * penetration_rate * penetration_rate;  // normal damper
     }
 
     // tangent-plane basis: road x projected, and n x t1
@@ -379,18 +386,34 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
     basis.col(1) = t2;
 
     const TreadElementState& prev = previous.elements[idx];
-    // An element touching down in this step takes its anchor where it is at the end of the step:
-    // it carries no shear yet, whatever q is, so its shear force and tangent are zero (anchoring
-    // it anywhere else would make the force depend on q without the tangent knowing).
+    // An element touching down in this step is anchored where it touched down: it penetrated
+    // over tau = min(h, delta / delta_dot) before the end of the step, so its tip sits at
+    // p - (p_dot - v_road) tau, and the stick/slip update takes it from there (its slip limit
+    // applies at once). Anchoring it where it is at the end of the step would drop that shear
+    // and bias the force by about k_t v_rel h / 2 per element: a first-order error in h.
+    // The tip then depends on the rates, not on q: its position tangent is zero and its rate
+    // tangent -k_t tau while it sticks. A quasi-static step has no rates: tau = 0, no shear.
+    const bool touch_down = !prev.in_contact;
+    double tau = 0.0;
     StickSlipResult ssr;
     StickSlipInput in;
     in.position = basis.transpose() * xw;
-    if (prev.in_contact) {
-      StickSlipState ss;
+    in.velocity = basis.transpose() * xw_dot;
+    in.surface_velocity = basis.transpose() * vs;
+    StickSlipState ss;
+    if (touch_down) {
+      if (!quasi_static)
+        tau = penetration_rate > 0.0 ? std::min(dt, penetration / penetration_rate) : dt;
+      ss.anchor = in.position - (in.velocity - in.surface_velocity) * tau - in.surface_velocity * dt;
+      ss.sticking = true;
+    } else {
       ss.anchor = basis.transpose() * prev.anchor;
       ss.sticking = prev.sticking;
-      in.velocity = basis.transpose() * xw_dot;
-      in.surface_velocity = basis.transpose() * vs;
+    }
+    if (touch_down && quasi_static) {
+      ssr.state.anchor = in.position;
+      ssr.state.sticking = true;
+    } else {
       in.normal_force = fn;
       in.contact_pressure = fn / e.area;
       in.time_step = dt;
@@ -398,17 +421,22 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       StickSlipElement se;
       se.shear_stiffness = e.shear_stiffness;
       // Where mu falls with speed the shear damper must hold the massless tip (friction.h,
-      // c_t > F_n max(-dmu/dv)); the floor uses the last step's normal force so that it is
-      // constant within the step.
+      // c_t > F_n max(-dmu/dv)); the floor uses the last step's normal force (the current one
+      // at touch-down) so that it is constant within the step.
       se.shear_damping =
           quasi_static ? 0.0
                        : std::max(e.shear_damping,
-                                  1.5 * minimum_shear_damping(tread.friction(), prev.normal_force,
+                                  1.5 * minimum_shear_damping(tread.friction(),
+                                                              touch_down ? fn : prev.normal_force,
                                                               sample.friction_scale));
       ssr = stick_slip_update(tread.friction(), se, ss, in);
-    } else {
-      ssr.state.anchor = in.position;
-      ssr.state.sticking = true;
+      // shear damper power: its rate is the base's velocity less the tip's, v_road + s
+      const Eigen::Vector2d rate = in.velocity - in.surface_velocity - ssr.slip_velocity;
+      out.damping_power += se.shear_damping * rate.squaredNorm();
+      if (touch_down) {
+        ssr.df_dp.setZero();
+        if (ssr.state.sticking) ssr.df_dv -= e.shear_stiffness * tau * Eigen::Matrix2d::Identity();
+      }
     }
 
     TreadElementState& now = out.state.elements[idx];

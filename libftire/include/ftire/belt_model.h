@@ -216,6 +216,14 @@ struct BeltForces {
   Eigen::SparseMatrix<double> damping;    ///< df/dq_dot [N s/m ...] (when requested)
   std::vector<RimElementState> rim;       ///< internal states at the end of the step
   BeltEnergy energy;
+  /// [W] >= 0, power dissipated in the structure at (q, v) over the step from `previous`:
+  /// every viscous damper c d_dot^2 (node-rim, torsion and bending to the rim, engaged flange
+  /// springs' c g_dot^2), every Maxwell damper c_m q_m_dot^2 and every friction slider
+  /// F_f |s_dot|, with q_m_dot = (q_m - q_m,prev) / h and s_dot = (s - s_prev) / h the changes
+  /// of the internal states over the step of length h = time_step (the trapezoidal Maxwell
+  /// update makes c_m q_m_dot the mean Maxwell force of the step). The internal-state parts are
+  /// zero for a frozen (h = 0) or relaxed (h = +infinity) evaluation.
+  double dissipation_power = 0.0;
   /// assembly workspaces: the Jacobians' pattern repeats, so later calls skip the sort
   TripletScatter stiffness_scatter, damping_scatter;
 };

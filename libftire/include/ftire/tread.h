@@ -162,6 +162,16 @@ struct ContactResult {
   double contact_area = 0.0;  ///< [m^2] net rubber area in contact
   double peak_pressure = 0.0;  ///< [Pa] largest F_n / area
   double friction_power = 0.0;  ///< [W] dissipated by sliding
+  /// [W] >= 0, dissipated by the tread dampers of the elements in contact: the normal damper
+  /// c_n delta_dot^2 (while it carries force, F_n > 0) and the shear damper c_t |p_dot - q_dot|^2,
+  /// p_dot the base's and q_dot = v_road + s the tip's velocity in the tangent plane (c_t with
+  /// its stability floor); zero in a quasi-static evaluation
+  double damping_power = 0.0;
+  /// [W] >= 0, normal spring energy the unilateral law gives up: while the normal force is
+  /// clipped (the surface recedes faster than the rubber recovers, k_n delta + c_n delta_dot
+  /// <= 0) the spring's energy k_n delta^2 / 2 falls at k_n delta |delta_dot| with no force doing
+  /// work; a loss of the tread that no damper accounts for (zero in a quasi-static evaluation)
+  double clipped_normal_power = 0.0;
   Eigen::Vector2d patch_min = Eigen::Vector2d::Zero();  ///< [m] x, y extent of the contact
   Eigen::Vector2d patch_max = Eigen::Vector2d::Zero();  ///< points in the world frame
 };
