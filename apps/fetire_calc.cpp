@@ -434,43 +434,15 @@ constexpr const char* kDefaultCleat = "20x10";
 
 // the checked options of a static run, from the command line alone (no design needed)
 fetire::StaticOptions static_options_from_cli(const StaticCliOptions& so) {
-  const auto c = fetire::parse_static_case(so.load_case);
-  if (!c)
-    throw ftire::InputError("--case: expected one of flat, cleat-transversal, cleat-longitudinal, camber-flat, "
-                            "camber-cleat, lateral, longitudinal, torsion; found '" + so.load_case + "'");
+  const ftire::app::StaticCaseChoice ch = ftire::app::parse_static_case_options(
+      {so.load_case, so.deflection, so.load, so.camber, so.cleat, so.travel}, kDefaultCleat);
   fetire::StaticOptions o;
-  o.load_case = *c;
-  const std::string name = fetire::to_string(*c);
-  if (!so.deflection.empty() && !so.load.empty())
-    throw ftire::InputError("--deflection and --load contradict each other: give one (deflection control) or the "
-                            "other (load control)");
-  if (!so.deflection.empty())
-    o.deflection_m = parse_option_quantity("--deflection", so.deflection, ftire::Dimension::kLength, "20 mm");
-  if (!so.load.empty()) o.load_n = parse_option_quantity("--load", so.load, ftire::Dimension::kForce, "4000 N");
-  if (!so.camber.empty()) {
-    if (!fetire::is_camber_case(*c))
-      throw ftire::InputError("--camber applies to the cases camber-flat and camber-cleat only, not to '" + name + "'");
-    o.camber_rad = parse_option_quantity("--camber", so.camber, ftire::Dimension::kAngle, "4 deg", true);
-  } else if (fetire::is_camber_case(*c)) {
-    throw ftire::InputError("the case '" + name + "' needs --camber (e.g. --camber \"4 deg\")");
-  }
-  if (!so.cleat.empty() && !fetire::is_cleat_case(*c))
-    throw ftire::InputError("--cleat applies to the cases cleat-transversal, cleat-longitudinal and camber-cleat "
-                            "only, not to '" + name + "'");
-  if (fetire::is_cleat_case(*c)) {
-    const ftire::RoadSpec spec = ftire::read_road_spec_or_file(so.cleat.empty() ? kDefaultCleat : so.cleat);
-    if (!std::holds_alternative<ftire::CleatSpec>(spec))
-      throw ftire::InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a road of type " + ftire::road_type_name(spec));
-    o.cleat = std::get<ftire::CleatSpec>(spec);
-  }
-  if (!so.travel.empty()) {
-    if (!fetire::is_tangential_case(*c))
-      throw ftire::InputError("--travel applies to the cases lateral, longitudinal and torsion only, not to '" + name +
-                              "'");
-    o.travel = *c == fetire::StaticCase::kTorsion
-                   ? parse_option_quantity("--travel", so.travel, ftire::Dimension::kAngle, "3 deg")
-                   : parse_option_quantity("--travel", so.travel, ftire::Dimension::kLength, "10 mm");
-  }
+  o.load_case = ch.load_case;
+  o.deflection_m = ch.deflection_m;
+  o.load_n = ch.load_n;
+  o.camber_rad = ch.camber_rad;
+  o.cleat = ch.cleat;
+  o.travel = ch.travel;
   o.steps = so.steps;
   o.tangential_steps = so.tangential_steps;
   // the design's nominal load stands in for a missing --deflection/--load later; check the rest now

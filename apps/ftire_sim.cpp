@@ -172,41 +172,16 @@ struct StaticCliOptions {
 };
 
 int run_static(const ftire::app::CommonOptions& common, const StaticCliOptions& sc) {
-  const auto c = ftire::parse_static_case(sc.load_case);
-  if (!c)
-    throw ftire::InputError("--case: expected one of flat, cleat-transversal, cleat-longitudinal, camber-flat, "
-                            "camber-cleat, lateral, longitudinal, torsion; found '" + sc.load_case + "'");
+  const ftire::app::StaticCaseChoice ch = ftire::app::parse_static_case_options(
+      {sc.load_case, sc.deflection, sc.load, sc.camber, sc.cleat, sc.travel}, "20x10");
+  const std::string name = ftire::to_string(ch.load_case);
   ftire::FTireStaticCaseOptions o;
-  o.load_case = *c;
-  const std::string name = ftire::to_string(*c);
-  if (!sc.deflection.empty() && !sc.load.empty())
-    throw ftire::InputError("--deflection and --load contradict each other: give one or the other");
-  if (!sc.deflection.empty())
-    o.deflection_m = parse_option_quantity("--deflection", sc.deflection, ftire::Dimension::kLength, "20 mm");
-  if (!sc.load.empty()) o.load_n = parse_option_quantity("--load", sc.load, ftire::Dimension::kForce, "4000 N");
-  if (!sc.camber.empty()) {
-    if (!ftire::is_camber_case(*c))
-      throw ftire::InputError("--camber applies to the cases camber-flat and camber-cleat only, not to '" + name + "'");
-    o.camber_rad = parse_option_quantity("--camber", sc.camber, ftire::Dimension::kAngle, "4 deg", true);
-  } else if (ftire::is_camber_case(*c)) {
-    throw ftire::InputError("the case '" + name + "' needs --camber (e.g. --camber \"4 deg\")");
-  }
-  if (!sc.cleat.empty() && !ftire::is_cleat_case(*c))
-    throw ftire::InputError("--cleat applies to the cleat cases only, not to '" + name + "'");
-  if (ftire::is_cleat_case(*c)) {
-    const ftire::RoadSpec spec = ftire::read_road_spec_or_file(sc.cleat.empty() ? "20x10" : sc.cleat);
-    if (!std::holds_alternative<ftire::CleatSpec>(spec))
-      throw ftire::InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a road of type " + ftire::road_type_name(spec));
-    o.cleat = std::get<ftire::CleatSpec>(spec);
-  }
-  if (!sc.travel.empty()) {
-    if (!ftire::is_tangential_case(*c))
-      throw ftire::InputError("--travel applies to the cases lateral, longitudinal and torsion only, not to '" +
-                              name + "'");
-    o.travel = *c == ftire::StaticCase::kTorsion
-                   ? parse_option_quantity("--travel", sc.travel, ftire::Dimension::kAngle, "3 deg")
-                   : parse_option_quantity("--travel", sc.travel, ftire::Dimension::kLength, "10 mm");
-  }
+  o.load_case = ch.load_case;
+  o.deflection_m = ch.deflection_m;
+  o.load_n = ch.load_n;
+  o.camber_rad = ch.camber_rad;
+  o.cleat = ch.cleat;
+  o.travel = ch.travel;
   o.steps = sc.steps;
   o.tangential_steps = sc.tangential_steps;
   const double pressure_arg = sc.pressure.empty() ? 0.0 : parse_pressure(sc.pressure);
@@ -226,7 +201,7 @@ int run_static(const ftire::app::CommonOptions& common, const StaticCliOptions& 
   });
   if (!res.converged) throw ftire::NumericalError("ftire-sim static " + name + ": " + res.message);
 
-  const bool torsion = *c == ftire::StaticCase::kTorsion;
+  const bool torsion = ch.load_case == ftire::StaticCase::kTorsion;
   std::ostringstream out;
   out << "FTire/static: " << t.file.basic.identification.size << ", case " << name << ", " << pressure_text(o.pressure)
       << "\n  " << t.model->belt().node_count() << " belt segments, " << t.model->tread().element_count()

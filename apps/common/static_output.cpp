@@ -4,8 +4,50 @@
 #include <sstream>
 
 #include "app.h"
+#include "ftire/error.h"
 
 namespace ftire::app {
+
+StaticCaseChoice parse_static_case_options(const StaticCaseText& t, const std::string& default_cleat) {
+  const auto c = parse_static_case(t.load_case);
+  if (!c)
+    throw InputError("--case: expected one of flat, cleat-transversal, cleat-longitudinal, camber-flat, "
+                     "camber-cleat, lateral, longitudinal, torsion; found '" + t.load_case + "'");
+  StaticCaseChoice o;
+  o.load_case = *c;
+  const std::string name = to_string(*c);
+  if (!t.deflection.empty() && !t.load.empty())
+    throw InputError("--deflection and --load contradict each other: give one (deflection control) or the "
+                     "other (load control)");
+  if (!t.deflection.empty())
+    o.deflection_m = parse_option_quantity("--deflection", t.deflection, Dimension::kLength, "20 mm");
+  if (!t.load.empty()) o.load_n = parse_option_quantity("--load", t.load, Dimension::kForce, "4000 N");
+  if (!t.camber.empty()) {
+    if (!is_camber_case(*c))
+      throw InputError("--camber applies to the cases camber-flat and camber-cleat only, not to '" + name + "'");
+    o.camber_rad = parse_option_quantity("--camber", t.camber, Dimension::kAngle, "4 deg", true);
+  } else if (is_camber_case(*c)) {
+    throw InputError("the case '" + name + "' needs --camber (e.g. --camber \"4 deg\")");
+  }
+  if (!t.cleat.empty() && !is_cleat_case(*c))
+    throw InputError("--cleat applies to the cases cleat-transversal, cleat-longitudinal and camber-cleat "
+                     "only, not to '" + name + "'");
+  if (is_cleat_case(*c)) {
+    const RoadSpec spec = read_road_spec_or_file(t.cleat.empty() ? default_cleat : t.cleat);
+    if (!std::holds_alternative<CleatSpec>(spec))
+      throw InputError("--cleat: expected a cleat (SPEC or road file of type cleat), found a road of type " +
+                       road_type_name(spec));
+    o.cleat = std::get<CleatSpec>(spec);
+  }
+  if (!t.travel.empty()) {
+    if (!is_tangential_case(*c))
+      throw InputError("--travel applies to the cases lateral, longitudinal and torsion only, not to '" + name + "'");
+    o.travel = *c == StaticCase::kTorsion
+                   ? parse_option_quantity("--travel", t.travel, Dimension::kAngle, "3 deg")
+                   : parse_option_quantity("--travel", t.travel, Dimension::kLength, "10 mm");
+  }
+  return o;
+}
 
 std::string static_table(const std::vector<StaticRow>& rows, bool torsion) {
   std::ostringstream out;

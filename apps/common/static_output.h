@@ -6,10 +6,32 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "ftire/csv.h"
 #include "ftire/json.h"
+#include "ftire/road.h"
+#include "ftire/static_case.h"
 
 namespace ftire::app {
+
+/// The load-case options both `static` commands take, as text from the command line.
+struct StaticCaseText {
+  std::string load_case, deflection, load, camber, cleat, travel;
+};
+
+/// The same checked: the case, exactly what was given, in SI; cross-option rules enforced
+/// (--deflection xor --load, --camber only and always for camber cases, --cleat only for cleat
+/// cases, --travel only for tangential ones). The cleat defaults to `default_cleat` for the cleat
+/// cases. InputError naming the option, expected and found.
+struct StaticCaseChoice {
+  StaticCase load_case = StaticCase::kFlat;
+  std::optional<double> deflection_m, load_n;
+  double camber_rad = 0.0;
+  std::optional<CleatSpec> cleat;
+  double travel = 0.0;  ///< 0: the case's default
+};
+StaticCaseChoice parse_static_case_options(const StaticCaseText& text, const std::string& default_cleat);
 
 /// One step of a static load case, as both models report it.
 struct StaticRow {
