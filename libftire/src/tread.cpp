@@ -343,12 +343,20 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
     const TreadElement& e = elements[idx];
     if (!near[static_cast<std::size_t>(e.segment)]) continue;
     ++out.elements_tested;
-    const TreadKinematics kin = tread_kinematics(belt, e, q);
-    const Eigen::Vector3d xw = rim.position + rot * kin.position;
-    const RoadPlane plane = tangent_plane(road, xw.x(), xw.y(), t, tread.parameters().plane_spacing);
+    // position first; the Jacobian only for elements that touch
+    Eigen::Vector3d x_local;
+    local_kinematics(belt, e, q, &x_local);
+    const Eigen::Vector3d xw = rim.position + rot * x_local;
+    const double spacing = tread.parameters().plane_spacing;
+    // the plane height is the mean of three heights within +-spacing: above their bound, no touch
+    if (xw.z() > road.max_height(xw.x() - spacing, xw.x() + spacing, xw.y() - spacing,
+                                 xw.y() + spacing, t))
+      continue;
+    const RoadPlane plane = tangent_plane(road, xw.x(), xw.y(), t, spacing);
     const Eigen::Vector3d& nr = plane.normal;
     const double penetration = nr.z() * (plane.height_m - xw.z());
     if (!(penetration > 0.0)) continue;
+    const TreadKinematics kin = tread_kinematics(belt, e, q);
 
     // local velocity: X_dot = J q_dot in the rim frame
     Eigen::Matrix<double, 20, 1> qd;
@@ -481,9 +489,14 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       blk.c.setZero();
       for (int a = 0; a < 4; ++a) blk.nodes[a] = kin.nodes[a];
     }
-    blk.k.noalias() += kin.jacobian.transpose() * k_rim * kin.jacobian;
+    // small fixed-size products, coefficient by coefficient (no GEMM kernel set-up)
+    const Eigen::Matrix<double, 3, 20> kj = k_rim.lazyProduct(kin.jacobian);
+    blk.k.noalias() += kin.jacobian.transpose().lazyProduct(kj);
     blk.k += tread_geometric_stiffness(belt, e, q, f_rim);
-    if (!quasi_static) blk.c.noalias() += kin.jacobian.transpose() * c_rim * kin.jacobian;
+    if (!quasi_static) {
+      const Eigen::Matrix<double, 3, 20> cj = c_rim.lazyProduct(kin.jacobian);
+      blk.c.noalias() += kin.jacobian.transpose().lazyProduct(cj);
+    }
   }
   if (options.with_jacobians) {
     for (const auto& [segment, blk] : blocks) {
