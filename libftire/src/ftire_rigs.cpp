@@ -11,6 +11,78 @@
 
 namespace ftire {
 
+namespace {
+
+// Straight rolling on the flat road at the axle height h, speed V along world x, the wheel
+// yawed by `yaw` and spinning at Omega about its axis, from a standing state (tread anchors
+// dropped: the rolling start re-anchors every element); `n` steps, means over the last `n_avg`.
+struct StraightRun {
+  bool converged = false;
+  std::string message;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  double sliding_share = 0.0;
+  std::vector<Eigen::Vector3d> forces;  // force_c of every step
+};
+StraightRun straight_run(const FTireModel& model, const FTireState& standing, double h, double v,
+                         double yaw, double omega, double pressure,
+                         const FTireSimulationOptions& sim_options, long n, long n_avg,
+                         double step_s) {
+  StraightRun run;
+  const FlatRoad road;
+  const RimTrajectory trajectory = [=](double t) {
+    RimKinematics k;
+    k.pose.position = Eigen::Vector3d(v * t, 0.0, h);
+    k.pose.rotation = wheel_rotation(yaw, 0.0, omega * t);
+    k.pose.velocity = Eigen::Vector3d(v, 0.0, 0.0);
+    k.pose.angular_velocity = k.pose.rotation.col(1) * omega;  // about the yawed wheel axis
+    return k;
+  };
+  FTireState start = standing;
+  start.time = 0.0;
+  start.tread = initial_tread_state(model.tread());
+  FTireSimulation sim(model, road, sim_options);
+  sim.initialize(start, trajectory, pressure);
+  run.forces.reserve(static_cast<std::size_t>(n));
+  for (long k = 1; k <= n; ++k) {
+    const FTireStepSummary s = sim.step(step_s);
+    if (!s.converged) {
+      run.message = s.message;
+      return run;
+    }
+    const FTireOutput& out = sim.output();
+    run.forces.push_back(out.force_c);
+    if (k > n - n_avg) {
+      run.force += out.force_c / n_avg;
+      run.moment += out.moment_c / n_avg;
+      if (out.elements_in_contact > 0)
+        run.sliding_share +=
+            static_cast<double>(out.elements_sliding) / out.elements_in_contact / n_avg;
+    }
+  }
+  run.converged = true;
+  return run;
+}
+
+// The rolling radius of a rig: the given one, or the model's free rolling at the preloaded
+// height (0 on failure, with the message set).
+double rig_rolling_radius(const FTireModel& model, const FTireStaticCaseSummary& pre, double h,
+                          double v, double pressure, double given,
+                          const FTireSimulationOptions& simulation, double step_s,
+                          double* rolling_resistance, std::string& message) {
+  if (given > 0.0) return given;
+  const FreeRolling fr = find_free_rolling(model, pre.final_state, h, v, pressure,
+                                           model.outer_radius() - pre.steps.back().deflection_m / 3.0,
+                                           simulation, 0.6, step_s);
+  if (!fr.converged) {
+    message = fr.message;
+    return 0.0;
+  }
+  if (rolling_resistance) *rolling_resistance = -fr.force_c.x();
+  return fr.rolling_radius_m;
+}
+
+}  // namespace
+
 std::string CleatTestOptions::Validate() const {
   if (!(speed > 0.0 && std::isfinite(speed))) return "speed must be > 0";
   if (load_n.has_value() == axle_height_m.has_value())
@@ -60,18 +132,10 @@ CleatTestResult run_cleat_test(const FTireModel& model, const CleatTestOptions& 
   }
   res.axle_height_m = pre.touch_height_m - pre.steps.back().deflection_m;
   res.preload_n = pre.steps.back().force_n.z();
-  double r_e = o.rolling_radius_m;
-  if (!(r_e > 0.0)) {
-    const FreeRolling fr = find_free_rolling(model, pre.final_state, res.axle_height_m, v, o.pressure,
-                                             model.outer_radius() - pre.steps.back().deflection_m / 3.0,
-                                             o.simulation, 0.6, o.step_s);
-    if (!fr.converged) {
-      res.message = fr.message;
-      return res;
-    }
-    r_e = fr.rolling_radius_m;
-    res.rolling_resistance_n = -fr.force_c.x();
-  }
+  const double r_e = rig_rolling_radius(model, pre, res.axle_height_m, v, o.pressure,
+                                        o.rolling_radius_m, o.simulation, o.step_s,
+                                        &res.rolling_resistance_n, res.message);
+  if (!(r_e > 0.0)) return res;
   const double omega = v / r_e;
   res.spin_rad_s = omega;
   res.rolling_radius_m = r_e;
@@ -177,20 +241,11 @@ SweepResult run_sweep(const FTireModel& model, const SweepOptions& o) {
   }
   const double h = pre.touch_height_m - pre.steps.back().deflection_m;
   res.axle_height_m = h;
-  const FlatRoad road;
   const auto t0 = std::chrono::steady_clock::now();
   const double v = o.speed;
-  double r_e = o.rolling_radius_m;
-  if (!(r_e > 0.0)) {
-    const FreeRolling fr = find_free_rolling(model, pre.final_state, h, v, o.pressure,
-                                             model.outer_radius() - pre.steps.back().deflection_m / 3.0,
-                                             o.simulation, 0.6, o.step_s);
-    if (!fr.converged) {
-      res.message = fr.message;
-      return res;
-    }
-    r_e = fr.rolling_radius_m;
-  }
+  const double r_e = rig_rolling_radius(model, pre, h, v, o.pressure, o.rolling_radius_m,
+                                        o.simulation, o.step_s, nullptr, res.message);
+  if (!(r_e > 0.0)) return res;
   res.rolling_radius_m = r_e;
   const double duration = (o.settle_m + o.average_m) / v;
   const long n = std::max(2L, std::lround(duration / o.step_s));
@@ -199,43 +254,21 @@ SweepResult run_sweep(const FTireModel& model, const SweepOptions& o) {
     const bool side = o.kind == SweepOptions::Kind::kSideForce;
     const double yaw = side ? slip : 0.0;
     const double omega = side ? v / r_e : (1.0 + slip) * v / r_e;
-    const RimTrajectory trajectory = [=](double t) {
-      RimKinematics k;
-      k.pose.position = Eigen::Vector3d(v * t, 0.0, h);
-      k.pose.rotation = wheel_rotation(yaw, 0.0, omega * t);
-      k.pose.velocity = Eigen::Vector3d(v, 0.0, 0.0);
-      // spin about the yawed wheel axis
-      k.pose.angular_velocity = k.pose.rotation.col(1) * omega;
-      return k;
-    };
-    // the standing preloaded state, turned to the yaw (the belt lives in the rim frame; the tread
-    // anchors are dropped: the rolling start re-anchors every element)
-    FTireState start = pre.final_state;
-    start.time = 0.0;
-    start.tread = initial_tread_state(model.tread());
-    FTireSimulation sim(model, road, o.simulation);
-    sim.initialize(start, trajectory, o.pressure);
+    const StraightRun run =
+        straight_run(model, pre.final_state, h, v, yaw, omega, o.pressure, o.simulation, n, n_avg, o.step_s);
+    if (!run.converged) {
+      std::ostringstream m;
+      m << "sweep point " << slip << ": " << run.message;
+      res.message = m.str();
+      return res;
+    }
     SweepPoint pt;
     pt.slip = slip;
+    pt.force_c = run.force;
+    pt.moment_c = run.moment;
+    pt.sliding_share = run.sliding_share;
     std::vector<double> history;  // the force of the sweep's kind per step
-    history.reserve(static_cast<std::size_t>(n));
-    for (long k = 1; k <= n; ++k) {
-      const FTireStepSummary s = sim.step(o.step_s);
-      if (!s.converged) {
-        std::ostringstream m;
-        m << "sweep point " << slip << ": " << s.message;
-        res.message = m.str();
-        return res;
-      }
-      history.push_back(side ? sim.output().force_c.y() : sim.output().force_c.x());
-      if (k > n - n_avg) {
-        const FTireOutput& out = sim.output();
-        pt.force_c += out.force_c / n_avg;
-        pt.moment_c += out.moment_c / n_avg;
-        if (out.elements_in_contact > 0)
-          pt.sliding_share += static_cast<double>(out.elements_sliding) / out.elements_in_contact / n_avg;
-      }
-    }
+    for (const Eigen::Vector3d& f : run.forces) history.push_back(side ? f.y() : f.x());
     const double steady = side ? pt.force_c.y() : pt.force_c.x();
     if (std::abs(steady) > 1e-3 * o.load_n) {
       const double target = (1.0 - std::exp(-1.0)) * steady;
@@ -255,47 +288,6 @@ SweepResult run_sweep(const FTireModel& model, const SweepOptions& o) {
   return res;
 }
 
-namespace {
-
-// Straight rolling at (V, Omega) from a standing state; means over the last 20 % of the run.
-bool straight_run(const FTireModel& model, const FTireState& standing, double h, double v,
-                  double omega, double pressure, const FTireSimulationOptions& sim_options,
-                  double run_m, double step_s, Eigen::Vector3d& force, Eigen::Vector3d& moment,
-                  std::string& message) {
-  const FlatRoad road;
-  const RimTrajectory trajectory = [=](double t) {
-    RimKinematics k;
-    k.pose.position = Eigen::Vector3d(v * t, 0.0, h);
-    k.pose.rotation = wheel_rotation(0.0, 0.0, omega * t);
-    k.pose.velocity = Eigen::Vector3d(v, 0.0, 0.0);
-    k.pose.angular_velocity = Eigen::Vector3d(0.0, omega, 0.0);
-    return k;
-  };
-  FTireState start = standing;
-  start.time = 0.0;
-  start.tread = initial_tread_state(model.tread());
-  FTireSimulation sim(model, road, sim_options);
-  sim.initialize(start, trajectory, pressure);
-  const long n = std::max(5L, std::lround(run_m / v / step_s));
-  const long n_avg = std::max(1L, n / 5);
-  force.setZero();
-  moment.setZero();
-  for (long k = 1; k <= n; ++k) {
-    const FTireStepSummary s = sim.step(step_s);
-    if (!s.converged) {
-      message = s.message;
-      return false;
-    }
-    if (k > n - n_avg) {
-      force += sim.output().force_c / n_avg;
-      moment += sim.output().moment_c / n_avg;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
 FreeRolling find_free_rolling(const FTireModel& model, const FTireState& standing, double height,
                               double speed, double pressure, double r_guess,
                               const FTireSimulationOptions& simulation, double run_m,
@@ -303,17 +295,19 @@ FreeRolling find_free_rolling(const FTireModel& model, const FTireState& standin
   FreeRolling fr;
   double w0 = speed / r_guess, w1 = speed / (0.99 * r_guess);
   Eigen::Vector3d f0, m0, f1, m1;
-  std::string msg;
-  if (!straight_run(model, standing, height, speed, w0, pressure, simulation, run_m, step_s, f0, m0, msg)) {
-    fr.message = "free rolling run: " + msg;
-    return fr;
-  }
+  const long n = std::max(5L, std::lround(run_m / speed / step_s));
+  const auto roll = [&](double omega, Eigen::Vector3d& f, Eigen::Vector3d& m) {
+    const StraightRun run = straight_run(model, standing, height, speed, 0.0, omega, pressure,
+                                         simulation, n, std::max(1L, n / 5), step_s);
+    if (!run.converged) fr.message = "free rolling run: " + run.message;
+    f = run.force;
+    m = run.moment;
+    return run.converged;
+  };
+  if (!roll(w0, f0, m0)) return fr;
   ++fr.runs;
   for (int it = 0; it < 4; ++it) {
-    if (!straight_run(model, standing, height, speed, w1, pressure, simulation, run_m, step_s, f1, m1, msg)) {
-      fr.message = "free rolling run: " + msg;
-      return fr;
-    }
+    if (!roll(w1, f1, m1)) return fr;
     ++fr.runs;
     // M_y is close to linear in Omega near free rolling (the longitudinal slip stiffness)
     const double tol = 1e-3 * std::max(1.0, std::abs(f1.z())) * 0.3;  // [N m] ~ 1e-3 Fz r
