@@ -163,6 +163,22 @@ LoadedTire load_tire(const std::string& path) {
   return t;
 }
 
+// What every rig command does before its run: check --pressure, load TIRE, refuse outputs over
+// inputs, and take --pressure or the file's nominal pressure [Pa].
+struct RigInputs {
+  LoadedTire tire;
+  std::vector<std::string> inputs;
+  double pressure = 0.0;
+};
+RigInputs load_rig_inputs(const std::string& tire, const std::string& pressure,
+                          const std::vector<std::string>& outputs) {
+  const double pressure_arg = pressure.empty() ? 0.0 : parse_pressure(pressure);
+  RigInputs r{load_tire(tire), {tire}, 0.0};
+  for (const std::string& out : outputs) ftire::ensure_not_an_input(out, r.inputs);
+  r.pressure = pressure.empty() ? r.tire.file.basic.operating.nominal_pressure : pressure_arg;
+  return r;
+}
+
 // ---- static ----------------------------------------------------------------------------------
 
 struct StaticCliOptions {
@@ -184,12 +200,10 @@ int run_static(const ftire::app::CommonOptions& common, const StaticCliOptions& 
   o.travel = ch.travel;
   o.steps = sc.steps;
   o.tangential_steps = sc.tangential_steps;
-  const double pressure_arg = sc.pressure.empty() ? 0.0 : parse_pressure(sc.pressure);
-  const LoadedTire t = load_tire(sc.tire);
-  const std::vector<std::string> inputs = {sc.tire};
-  ftire::ensure_not_an_input(sc.csv, inputs);
-  ftire::ensure_not_an_input(sc.json, inputs);
-  o.pressure = sc.pressure.empty() ? t.file.basic.operating.nominal_pressure : pressure_arg;
+  const RigInputs rig = load_rig_inputs(sc.tire, sc.pressure, {sc.csv, sc.json});
+  const LoadedTire& t = rig.tire;
+  const std::vector<std::string>& inputs = rig.inputs;
+  o.pressure = rig.pressure;
   if (!o.deflection_m && !o.load_n) o.load_n = t.file.basic.operating.nominal_load;
   if (std::string e = o.Validate(); !e.empty()) throw ftire::InputError("static options: " + e);
 
@@ -272,12 +286,10 @@ int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc
     o.duration_s = parse_option_quantity("--duration", cc.duration, ftire::Dimension::kTime, "0.1 s");
   if (!cc.step.empty()) o.step_s = parse_option_quantity("--step", cc.step, ftire::Dimension::kTime, "0.5 ms");
   if (!cc.tydex.empty()) ftire::app::not_implemented("ftire-sim cleat --tydex (TYDEX output)");
-  const double pressure_arg = cc.pressure.empty() ? 0.0 : parse_pressure(cc.pressure);
-  const LoadedTire t = load_tire(cc.tire);
-  const std::vector<std::string> inputs = {cc.tire};
-  ftire::ensure_not_an_input(cc.csv, inputs);
-  ftire::ensure_not_an_input(cc.json, inputs);
-  o.pressure = cc.pressure.empty() ? t.file.basic.operating.nominal_pressure : pressure_arg;
+  const RigInputs rig = load_rig_inputs(cc.tire, cc.pressure, {cc.csv, cc.json});
+  const LoadedTire& t = rig.tire;
+  const std::vector<std::string>& inputs = rig.inputs;
+  o.pressure = rig.pressure;
   if (!cc.rolling_radius.empty())
     o.rolling_radius_m = parse_option_quantity("--rolling-radius", cc.rolling_radius, ftire::Dimension::kLength, "0.305 m");
   o.simulation.max_rim_rotation_per_step = t.file.basic.discretization.max_rim_rotation_per_step;
@@ -392,12 +404,10 @@ int run_sweep(const ftire::app::CommonOptions& common, const SweepCliOptions& sc
   o.load_n = parse_option_quantity("--load", sc.load, ftire::Dimension::kForce, "4000 N");
   o.speed = parse_option_quantity("--speed", sc.speed, ftire::Dimension::kSpeed, "60 km/h");
   o.points = parse_range(sc.range.empty() ? (side ? "-8deg:8deg:2deg" : "-0.2:0.2:0.05") : sc.range, side);
-  const double pressure_arg = sc.pressure.empty() ? 0.0 : parse_pressure(sc.pressure);
-  const LoadedTire t = load_tire(sc.tire);
-  const std::vector<std::string> inputs = {sc.tire};
-  ftire::ensure_not_an_input(sc.csv, inputs);
-  ftire::ensure_not_an_input(sc.json, inputs);
-  o.pressure = sc.pressure.empty() ? t.file.basic.operating.nominal_pressure : pressure_arg;
+  const RigInputs rig = load_rig_inputs(sc.tire, sc.pressure, {sc.csv, sc.json});
+  const LoadedTire& t = rig.tire;
+  const std::vector<std::string>& inputs = rig.inputs;
+  o.pressure = rig.pressure;
   if (!sc.rolling_radius.empty())
     o.rolling_radius_m = parse_option_quantity("--rolling-radius", sc.rolling_radius, ftire::Dimension::kLength, "0.305 m");
   o.simulation.max_rim_rotation_per_step = t.file.basic.discretization.max_rim_rotation_per_step;
