@@ -25,6 +25,7 @@
 #include "ftire/ftire_rigs.h"
 #include "ftire/ftire_scenario.h"
 #include "ftire/ftire_static.h"
+#include "ftire/measurement.h"
 #include "ftire/preprocess.h"
 #include "ftire/road.h"
 #include "ftire/sha256.h"
@@ -488,7 +489,8 @@ int run_static(const ftire::app::CommonOptions& common, const StaticCliOptions& 
 
 struct CleatCliOptions {
   std::string tire, speed, load, axle_height, cleat, rig = "flat", duration, step, pressure, rolling_radius, csv,
-      tydex, json;
+      tydex, json, lead_in, noise, offset, drift, measurement_id;
+  unsigned long seed = 1;
 };
 
 int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc) {
@@ -511,8 +513,17 @@ int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc
   if (!cc.duration.empty())
     o.duration_s = parse_option_quantity("--duration", cc.duration, ftire::Dimension::kTime, "0.1 s");
   if (!cc.step.empty()) o.step_s = parse_option_quantity("--step", cc.step, ftire::Dimension::kTime, "0.5 ms");
-  if (!cc.tydex.empty()) ftire::app::not_implemented("ftire-sim cleat --tydex (TYDEX output)");
-  const RigInputs rig = load_rig_inputs(cc.tire, cc.pressure, {cc.csv, cc.json});
+  if (!cc.lead_in.empty()) o.lead_in_m = parse_option_quantity("--lead-in", cc.lead_in, ftire::Dimension::kLength, "0.3 m");
+  ftire::MeasurementErrors errors;
+  errors.seed = cc.seed;
+  if (!cc.noise.empty()) errors.noise = parse_option_quantity("--add-noise", cc.noise, ftire::Dimension::kForce, "20 N");
+  if (!cc.offset.empty()) errors.offset = parse_option_quantity("--add-offset", cc.offset, ftire::Dimension::kForce, "50 N");
+  if (!cc.drift.empty()) errors.drift_per_s = parse_option_quantity("--add-drift", cc.drift, ftire::Dimension::kForce, "100 N");
+  const bool add_errors = errors.noise != 0.0 || errors.offset != 0.0 || errors.drift_per_s != 0.0;
+  if (add_errors && cc.tydex.empty())
+    throw ftire::UsageError("--add-noise, --add-offset and --add-drift apply to the --tydex output only");
+  if (!(errors.noise >= 0.0)) throw ftire::InputError("--add-noise: expected a standard deviation >= 0");
+  const RigInputs rig = load_rig_inputs(cc.tire, cc.pressure, {cc.csv, cc.json, cc.tydex});
   const LoadedTire& t = rig.tire;
   const std::vector<std::string>& inputs = rig.inputs;
   o.pressure = rig.pressure;
@@ -582,6 +593,20 @@ int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc
     ch.set("mz_nm", Json(r.mz_nm));
     j.set("channels", std::move(ch));
     ftire::app::write_json(cc.json, j, inputs);
+  }
+  if (!cc.tydex.empty()) {
+    ftire::TydexWriteInfo info;
+    info.measurement_id = cc.measurement_id.empty() ? "ftire-sim-cleat" : cc.measurement_id;
+    info.tire = t.file.basic.identification.size + " (" + cc.tire + ", sha256 " + ftire::sha256_hex(ftire::read_text_file(cc.tire)).substr(0, 16) + ")";
+    info.synthetic = true;
+    info.comments.push_back("SYNTHETIC: simulated by FTire, not measured.");
+    if (add_errors)
+      info.comments.push_back("Synthetic measurement errors added to every force (moments: times 0.3 m): noise " +
+                              ftire::format_display(errors.noise) + " N std, offset " + ftire::format_display(errors.offset) +
+                              " N, drift " + ftire::format_display(errors.drift_per_s) + " N/s, seed " + std::to_string(cc.seed) + ".");
+    ftire::TydexFile f = ftire::cleat_test_tydex(r, o, info);
+    if (add_errors) ftire::add_measurement_errors(f, errors);
+    ftire::write_text_atomic(cc.tydex, ftire::format_tydex(f), inputs);
   }
   return 0;
 }
@@ -871,7 +896,14 @@ int main(int argc, char** argv) {
   cleat->add_option("--rolling-radius", cl.rolling_radius,
                     "Rolling radius r_e of the spin (default: the model's free rolling, M_y = 0, found first)");
   cleat->add_option("--csv", cl.csv, "Write the channels as CSV");
-  cleat->add_option("--tydex", cl.tydex, "Write the channels as TYDEX (not implemented yet: exits 2)");
+  cleat->add_option("--tydex", cl.tydex,
+                    "Write the test as TYDEX 1.3 (docs/tydex.md): conditions as constants, FX FYW FZW MXW MYW MZW (W-axis)");
+  cleat->add_option("--lead-in", cl.lead_in, "Distance rolled before the cleat's centre (default 0.5 m)");
+  cleat->add_option("--add-noise", cl.noise, "Synthetic measurement: white noise std added to the TYDEX forces [N] (moments x 0.3 m)");
+  cleat->add_option("--add-offset", cl.offset, "Synthetic measurement: constant offset added to the TYDEX forces [N]");
+  cleat->add_option("--add-drift", cl.drift, "Synthetic measurement: linear drift added to the TYDEX forces [N per s]");
+  cleat->add_option("--seed", cl.seed, "Seed of the synthetic noise (default 1)");
+  cleat->add_option("--measurement-id", cl.measurement_id, "MEASID written to the TYDEX header");
   cleat->add_option("--json", cl.json, "Write the channels and run figures as JSON");
   std::string modal_pressure, modal_load;
   auto* modal = app.add_subcommand(

@@ -2,6 +2,8 @@
 // docs/ftire-preprocessing.md).
 #include "ftire/preprocess.h"
 
+#include "ftire/parallel.h"
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
@@ -359,20 +361,6 @@ bool solve_modal(const Fixed& fixed, const PressureProblem& pp, Point& x, std::s
   if (r.cwiseAbs().maxCoeff() < 1e-8) return true;
   failure = "the modal frequencies did not converge in 30 Newton iterations";
   return false;
-}
-
-void parallel_for(int count, int threads, const std::function<void(int)>& body) {
-  if (threads <= 1 || count <= 1) {
-    for (int i = 0; i < count; ++i) body(i);
-    return;
-  }
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min(threads, count); ++t)
-    pool.emplace_back([&] {
-      for (int i = next++; i < count; i = next++) body(i);
-    });
-  for (std::thread& th : pool) th.join();
 }
 
 // r_i = achieved_i / target_i - 1 over the active unknowns z (solver scale); the Jacobian by
@@ -1198,7 +1186,9 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
     const bool start_ok = m == 0 || cost->residuals(z.data(), r0v.data());
     double r0n = 0.0;
     for (double v : r0v) r0n += v * v;
-    const bool solve = !(start_ok && std::sqrt(r0n) <= options.tolerance);
+    const double keep = options.warm_start.empty() ? options.tolerance
+                                                   : std::max(options.tolerance, options.warm_tolerance);
+    const bool solve = !(start_ok && std::sqrt(r0n) <= keep);
     ceres::Problem problem;
     problem.AddResidualBlock(cost, nullptr, z.data());
     ceres::Solver::Options so;

@@ -59,6 +59,11 @@ struct PreprocessOptions {
   /// with warm_start: the Jacobians of that solve (PreprocessSummary::jacobians), so that a
   /// nearby set needs no fresh finite-difference Jacobian (a fit's next evaluation)
   std::vector<Eigen::MatrixXd> warm_jacobians;
+  /// [-] with warm_start: a start whose residual norm (relative errors of the static targets) is
+  /// below this is kept without a solve (0: `tolerance`). A fit sets it a few times `tolerance`
+  /// so that nearby candidates keep the static values instead of re-solving through the
+  /// static paths' numerical noise (about 1e-3 relative) every time
+  double warm_tolerance = 0.0;
   /// [m] largest step of the static loading paths between measured deflections
   double max_static_step = 0.005;
   std::string Validate() const;
