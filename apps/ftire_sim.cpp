@@ -517,8 +517,14 @@ int run_cleat(const ftire::app::CommonOptions& common, const CleatCliOptions& cc
   ftire::MeasurementErrors errors;
   errors.seed = cc.seed;
   if (!cc.noise.empty()) errors.noise = parse_option_quantity("--add-noise", cc.noise, ftire::Dimension::kForce, "20 N");
-  if (!cc.offset.empty()) errors.offset = parse_option_quantity("--add-offset", cc.offset, ftire::Dimension::kForce, "50 N");
-  if (!cc.drift.empty()) errors.drift_per_s = parse_option_quantity("--add-drift", cc.drift, ftire::Dimension::kForce, "100 N");
+  // offset and drift may have either sign
+  const auto signed_force = [](const std::string& option, const std::string& text) {
+    const ftire::QuantityParse q = ftire::parse_quantity(text, ftire::Dimension::kForce);
+    if (!q.value_si) throw ftire::InputError(option + ": expected a force (e.g. -30 N), found '" + text + "' (" + q.error + ")");
+    return *q.value_si;
+  };
+  if (!cc.offset.empty()) errors.offset = signed_force("--add-offset", cc.offset);
+  if (!cc.drift.empty()) errors.drift_per_s = signed_force("--add-drift", cc.drift);
   const bool add_errors = errors.noise != 0.0 || errors.offset != 0.0 || errors.drift_per_s != 0.0;
   if (add_errors && cc.tydex.empty())
     throw ftire::UsageError("--add-noise, --add-offset and --add-drift apply to the --tydex output only");

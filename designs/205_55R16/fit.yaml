@@ -1,0 +1,36 @@
+# Fit plan for the SYNTHETIC cleat tests in measurements/ (docs/ftire-fit.md):
+#   ftire-fit designs/205_55R16/measurements/start.yaml --plan designs/205_55R16/fit.yaml \
+#     --measurements designs/205_55R16/measurements/*.tdx -o fitted.yaml
+# The in-plane modes dominate Fx and Fz after a transversal cleat: first their frequencies (two
+# starts, to see whether the cost has other minima), then frequencies and damping ratios together.
+fit_plan: 1
+simulation:
+  step: 0.5 ms            # the measurements were simulated at 0.25 ms and a finer mesh
+nuisance: offset_drift    # per test and channel, removed exactly in every evaluation
+finite_difference_step: 0.01   # of ln(value): 1 %, well above the preprocessing's noise
+channels: {fx: 1, fz: 1}
+window: {from: -20 ms, to: 110 ms}   # around the cleat passage (t = LEADIN / LONGVEL)
+tests:
+  c20x20a30_v40_f4000.tdx: {channels: {fx: 1, fy: 0.5, fz: 1}}   # the oblique cleat also excites Fy
+stages:
+  - name: in-plane frequencies
+    optimizer: ceres_lm
+    max_evaluations: 60
+    multi_start: 2
+    parameters:
+      - key: modal[0].modes.in_plane_rotation.frequency
+        bounds: [32 Hz, 50 Hz]
+      - key: modal[0].modes.in_plane_translation.frequency
+        bounds: [64 Hz, 95 Hz]
+  - name: in-plane frequencies and damping
+    optimizer: ceres_lm
+    max_evaluations: 80
+    parameters:
+      - key: modal[0].modes.in_plane_rotation.frequency
+        bounds: [32 Hz, 50 Hz]
+      - key: modal[0].modes.in_plane_translation.frequency
+        bounds: [64 Hz, 95 Hz]
+      - key: modal[0].modes.in_plane_rotation.damping_ratio
+        bounds: [0.02, 0.15]
+      - key: modal[0].modes.in_plane_translation.damping_ratio
+        bounds: [0.02, 0.15]

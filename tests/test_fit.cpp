@@ -1,0 +1,210 @@
+// FTire/fit: plans are checked against the data they change; a fit recovers known basic data
+// from cleat tests simulated with it; bounds and non-identifiable items are flagged.
+//
+// Fixtures (tests/data/ftire/): fit_start.yaml is the synthetic model-consistent 205/55 R16 data
+// (2.5 bar) at the fit's discretization, with internal data; fit_truth.yaml is the same with the
+// in-plane rotation frequency x 1.04 and the in-plane translation frequency x 0.97, preprocessed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "ftire/atomic_file.h"
+#include "ftire/error.h"
+#include "ftire/fit.h"
+#include "ftire/ftire_model.h"
+#include "ftire/measurement.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kData = std::string(FTIRE_SOURCE_DIR) + "/tests/data/ftire/";
+const std::string kRot = "modal[0].modes.in_plane_rotation.frequency";
+const std::string kTrans = "modal[0].modes.in_plane_translation.frequency";
+
+fs::path fresh_dir(const std::string& name) {
+  fs::path d = fs::path(FTIRE_BINARY_DIR) / "test_tmp" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write(const fs::path& dir, const std::string& name, const std::string& text) {
+  const std::string p = (dir / name).string();
+  ftire::write_text_atomic(p, text);
+  return p;
+}
+
+void expect_plan_error(const std::string& plan_text, const std::string& needle, int line) {
+  const fs::path d = fresh_dir("fit_plan_errors");
+  const std::string p = write(d, "plan.yaml", plan_text);
+  const ftire::TireDataFile base = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  try {
+    ftire::load_fit_plan(p, base.basic);
+    ADD_FAILURE() << "no error for " << needle;
+  } catch (const ftire::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plan.yaml"), std::string::npos) << e.what();
+    if (line > 0) {
+      EXPECT_EQ(e.where().line, line) << e.what();
+    }
+  }
+}
+
+TEST(FitPlan, BadPlansAreLocatedErrors) {
+  // an unknown key names the nearest ones
+  expect_plan_error("fit_plan: 1\nstages:\n  - parameters:\n      - {key: 'modal[0].modes.in_plane_rotaton.frequency', "
+                    "bounds: [30 Hz, 50 Hz]}\n",
+                    "in_plane_rotation.frequency", 4);
+  // bounds that exclude the start value (the file's 40.001 Hz)
+  expect_plan_error("fit_plan: 1\nstages:\n  - parameters:\n      - key: " + kRot + "\n        bounds: [41 Hz, 50 Hz]\n",
+                    "bounds containing the start value", 5);
+  // log scaling needs a positive lower bound
+  expect_plan_error("fit_plan: 1\nstages:\n  - parameters:\n      - key: friction.adhesion\n        bounds: [-1, 2]\n"
+                    "        scaling: log\n",
+                    "lower bound > 0", 5);
+  expect_plan_error("fit_plan: 1\nstages:\n  - optimizer: ceres_magic\n    parameters:\n      - {key: '" + kRot +
+                        "', bounds: [30 Hz, 50 Hz]}\n",
+                    "ceres_lm", 3);
+  expect_plan_error("fit_plan: 1\nchannels: [fz, fq]\nstages:\n  - parameters:\n      - {key: '" + kRot +
+                        "', bounds: [30 Hz, 50 Hz]}\n",
+                    "fq", 2);
+}
+
+// A table item is a factor on every entry; keys list what the file has.
+TEST(FitPlan, TablesAreFactorsAndStartsDefaultToTheFile) {
+  const fs::path d = fresh_dir("fit_plan_ok");
+  const std::string p = write(d, "plan.yaml",
+                              "fit_plan: 1\nsimulation: {belt_segments: 60, step: 1 ms}\nstages:\n"
+                              "  - name: s\n    optimizer: nlopt_bobyqa\n    multi_start: 2\n    parameters:\n"
+                              "      - {key: 'static[0].flat.fz', factor_bounds: [0.8, 1.2]}\n"
+                              "      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz], scaling: linear}\n");
+  const ftire::TireDataFile base = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  const ftire::FitPlan plan = ftire::load_fit_plan(p, base.basic);
+  ASSERT_EQ(plan.stages.size(), 1u);
+  const auto& ps = plan.stages[0].parameters;
+  ASSERT_EQ(ps.size(), 2u);
+  EXPECT_TRUE(ps[0].scale);
+  EXPECT_DOUBLE_EQ(ps[0].initial, 1.0);
+  EXPECT_FALSE(ps[1].scale);
+  EXPECT_FALSE(ps[1].log_scale);
+  EXPECT_DOUBLE_EQ(ps[1].initial, base.basic.modal[0].modes[0].frequency);
+  EXPECT_EQ(plan.stages[0].optimizer, ftire::FitOptimizer::kNloptBobyqa);
+  EXPECT_EQ(*plan.belt_segments, 60);
+  EXPECT_DOUBLE_EQ(plan.step_s, 1e-3);
+}
+
+// Cleat tests simulated from the truth at the fit's own discretization, noise-free.
+std::vector<ftire::CleatMeasurement> truth_tests(const fs::path& dir) {
+  const ftire::TireDataFile truth = ftire::load_tire_data_file(kData + "fit_truth.yaml");
+  const auto model = ftire::load_ftire_model(truth, "fit_truth.yaml");
+  std::vector<ftire::CleatMeasurement> out;
+  for (double kmh : {20.0, 40.0}) {
+    ftire::CleatTestOptions o;
+    o.speed = kmh / 3.6;
+    o.load_n = 4000.0;
+    o.pressure = 2.5e5;
+    o.cleat.cleat.width = o.cleat.cleat.height = 0.02;
+    o.lead_in_m = 0.3;
+    o.duration_s = o.lead_in_m / o.speed + 0.1;
+    const ftire::CleatTestResult r = ftire::run_cleat_test(*model, o);
+    EXPECT_TRUE(r.converged) << r.message;
+    ftire::TydexWriteInfo info;
+    info.measurement_id = "truth";
+    const std::string p = write(dir, "v" + std::to_string(static_cast<int>(kmh)) + ".tdx",
+                                ftire::format_tydex(ftire::cleat_test_tydex(r, o, info)));
+    out.push_back(ftire::load_cleat_measurement(p));
+  }
+  return out;
+}
+
+// Noise-free at the fit's resolution, starting 4 % and 3 % off: both frequencies come back
+// within 0.5 % (the figure for this case; the residual floor is the preprocessing's
+// tolerance, which moves the static values by up to ~0.5 % between candidates).
+TEST(Fit, RecoversTwoFrequencies) {
+  const fs::path d = fresh_dir("fit_recovery");
+  const auto meas = truth_tests(d);
+  const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  const ftire::TireDataFile truth = ftire::load_tire_data_file(kData + "fit_truth.yaml");
+  const std::string p = write(d, "plan.yaml",
+                              "fit_plan: 1\nwindow: {from: -20 ms, to: 90 ms}\nfinite_difference_step: 0.01\nstages:\n"
+                              "  - name: in-plane\n    max_evaluations: 60\n    parameters:\n"
+                              "      - {key: '" + kRot + "', bounds: [30 Hz, 55 Hz]}\n"
+                              "      - {key: '" + kTrans + "', bounds: [60 Hz, 95 Hz]}\n");
+  const ftire::FitPlan plan = ftire::load_fit_plan(p, start.basic);
+  ftire::FitOptions fo;
+  fo.threads = 2;
+  const ftire::FitSummary s = ftire::run_fit(start, plan, meas, fo);
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_LT(s.cost_final, 0.05 * s.cost_initial);
+  ASSERT_EQ(s.parameters.size(), 2u);
+  const double rot_truth = truth.basic.modal[0].modes[0].frequency;
+  const double trans_truth = truth.basic.modal[0].modes[1].frequency;
+  EXPECT_NEAR(s.parameters[0].fitted / rot_truth, 1.0, 5e-3) << s.Report();
+  EXPECT_NEAR(s.parameters[1].fitted / trans_truth, 1.0, 5e-3) << s.Report();
+  for (const std::string& f : s.flags) EXPECT_EQ(f.find("non-identifiable"), std::string::npos) << f;
+  // the fitted data carries the values
+  EXPECT_DOUBLE_EQ(s.fitted.modal[0].modes[0].frequency, s.parameters[0].fitted);
+  EXPECT_EQ(s.tests.size(), 2u);
+}
+
+// An item that does not act on Fx and Fz over a transversal cleat (the out-of-plane rotation
+// damping) beside one that does: flagged non-identifiable from the Jacobian at the start (one
+// evaluation allowed, so the stage stops at once and the report is of the start point).
+TEST(Fit, AnItemWithoutEffectIsFlaggedNonIdentifiable) {
+  const fs::path d = fresh_dir("fit_nonidentifiable");
+  const auto meas = truth_tests(d);
+  const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  const std::string p = write(d, "plan.yaml",
+                              "fit_plan: 1\nwindow: {from: -20 ms, to: 90 ms}\nstages:\n"
+                              "  - max_evaluations: 1\n    parameters:\n"
+                              "      - {key: '" + kRot + "', bounds: [30 Hz, 55 Hz]}\n"
+                              "      - {key: 'modal[0].modes.out_of_plane_rotation.damping_ratio', bounds: [0.01, 0.2]}\n");
+  const ftire::FitSummary s = ftire::run_fit(start, ftire::load_fit_plan(p, start.basic), meas, {});
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_FALSE(s.complete);  // the evaluation limit ended the stage
+  bool flagged = false;
+  for (const std::string& f : s.flags)
+    flagged = flagged || (f.find("non-identifiable") != std::string::npos &&
+                          (f.find("out_of_plane_rotation") != std::string::npos || f.find("singular") != std::string::npos));
+  EXPECT_TRUE(flagged) << s.Report();
+}
+
+// An upper bound below the truth: the item ends at the bound and is flagged.
+TEST(Fit, AnItemPushedAgainstItsBoundIsFlagged) {
+  const fs::path d = fresh_dir("fit_bound");
+  const auto meas = truth_tests(d);
+  const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  const std::string p = write(d, "plan.yaml",
+                              "fit_plan: 1\nwindow: {from: -20 ms, to: 90 ms}\nstages:\n"
+                              "  - max_evaluations: 30\n    parameters:\n"
+                              "      - {key: '" + kRot + "', bounds: [35 Hz, 40.8 Hz]}\n");
+  const ftire::FitPlan plan = ftire::load_fit_plan(p, start.basic);
+  const ftire::FitSummary s = ftire::run_fit(start, plan, meas, {});
+  ASSERT_TRUE(s.ok) << s.message;
+  ASSERT_EQ(s.parameters.size(), 1u);
+  EXPECT_NEAR(s.parameters[0].fitted, 40.8, 1e-3) << s.Report();
+  EXPECT_TRUE(s.parameters[0].at_bound);
+  bool flagged = false;
+  for (const std::string& f : s.flags) flagged = flagged || f.find("at bound") != std::string::npos;
+  EXPECT_TRUE(flagged) << s.Report();
+}
+
+TEST(Fit, AMeasurementWithoutAComparedChannelIsAnInputError) {
+  const fs::path d = fresh_dir("fit_missing_channel");
+  auto meas = truth_tests(d);
+  meas[1].channels.erase(meas[1].channels.begin());  // drop FX
+  const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  const std::string p = write(d, "plan.yaml", "fit_plan: 1\nstages:\n  - parameters:\n      - {key: '" + kRot +
+                                                  "', bounds: [35 Hz, 45 Hz]}\n");
+  const ftire::FitPlan plan = ftire::load_fit_plan(p, start.basic);
+  try {
+    ftire::run_fit(start, plan, meas, {});
+    FAIL();
+  } catch (const ftire::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("v40.tdx"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fx"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
