@@ -16,7 +16,12 @@ function(ftire_add_test name)
                         ftire_build_flags)
   target_compile_definitions(${name} PRIVATE
     FTIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FTIRE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${FTIRE_TEST_TIMEOUT})
+  # a fit test runs a whole least-squares fit (tens of preprocessings and simulations)
+  set(timeout ${FTIRE_TEST_TIMEOUT})
+  if(name STREQUAL "test_fit")
+    math(EXPR timeout "${FTIRE_TEST_TIMEOUT} * 4")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
 endfunction()
 
 # each tests/test_<area>.cpp is one executable named after its file

@@ -1,12 +1,15 @@
 // FTire/fit: plans are checked against the data they change; a fit recovers known basic data
 // from cleat tests simulated with it; bounds and non-identifiable items are flagged.
 //
-// Fixtures (tests/data/ftire/): fit_start.yaml is the synthetic model-consistent 205/55 R16 data
-// (2.5 bar) at the fit's discretization, with internal data; fit_truth.yaml is the same with the
-// in-plane rotation frequency x 1.04 and the in-plane translation frequency x 0.97, preprocessed.
+// Fixture (tests/data/ftire/fit_start.yaml): the synthetic model-consistent 205/55 R16 data
+// (2.5 bar) at the fit's discretization (80 segments, 5 lines, 4 mm), with internal data. The
+// truth is the same with the in-plane rotation frequency x 1.04 and the in-plane translation
+// frequency x 0.97, preprocessed the way a fit evaluation preprocesses a candidate (warm from
+// the start data): noise-free data "at the fit's own resolution".
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <filesystem>
 
 #include "ftire/atomic_file.h"
@@ -14,6 +17,7 @@
 #include "ftire/fit.h"
 #include "ftire/ftire_model.h"
 #include "ftire/measurement.h"
+#include "ftire/preprocess.h"
 
 namespace {
 
@@ -94,10 +98,27 @@ TEST(FitPlan, TablesAreFactorsAndStartsDefaultToTheFile) {
   EXPECT_DOUBLE_EQ(plan.step_s, 1e-3);
 }
 
+ftire::TireDataFile truth_data() {
+  const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  ftire::TireDataFile truth = start;
+  truth.basic.modal[0].modes[0].frequency *= 1.04;  // in_plane_rotation
+  truth.basic.modal[0].modes[1].frequency *= 0.97;  // in_plane_translation
+  truth.basic_sha256 = ftire::tire_data_hash(ftire::format_basic_data(truth.basic));
+  ftire::PreprocessOptions po;  // as ftire::run_fit preprocesses a candidate (FitPlan defaults)
+  po.validate = false;
+  po.tolerance = ftire::FitPlan{}.preprocess_tolerance;
+  po.warm_tolerance = ftire::FitPlan{}.preprocess_warm_tolerance;
+  po.warm_start = start.preprocessed->internal;
+  const ftire::PreprocessSummary s = ftire::preprocess_tire_data(truth, "truth", po);
+  EXPECT_TRUE(s.ok()) << s.message;
+  truth.preprocessed = ftire::preprocessed_data_for(truth, s);
+  return truth;
+}
+
 // Cleat tests simulated from the truth at the fit's own discretization, noise-free.
 std::vector<ftire::CleatMeasurement> truth_tests(const fs::path& dir) {
-  const ftire::TireDataFile truth = ftire::load_tire_data_file(kData + "fit_truth.yaml");
-  const auto model = ftire::load_ftire_model(truth, "fit_truth.yaml");
+  const ftire::TireDataFile truth = truth_data();
+  const auto model = ftire::load_ftire_model(truth, "truth");
   std::vector<ftire::CleatMeasurement> out;
   for (double kmh : {20.0, 40.0}) {
     ftire::CleatTestOptions o;
@@ -119,13 +140,13 @@ std::vector<ftire::CleatMeasurement> truth_tests(const fs::path& dir) {
 }
 
 // Noise-free at the fit's resolution, starting 4 % and 3 % off: both frequencies come back
-// within 0.5 % (the figure for this case; the residual floor is the preprocessing's
-// tolerance, which moves the static values by up to ~0.5 % between candidates).
+// within 0.5 % (the figure for this case; what is left is the optimizer's stopping
+// tolerance on the finite-difference Jacobian of a simulation).
 TEST(Fit, RecoversTwoFrequencies) {
   const fs::path d = fresh_dir("fit_recovery");
   const auto meas = truth_tests(d);
   const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
-  const ftire::TireDataFile truth = ftire::load_tire_data_file(kData + "fit_truth.yaml");
+  const ftire::TireDataFile truth = truth_data();
   const std::string p = write(d, "plan.yaml",
                               "fit_plan: 1\nwindow: {from: -20 ms, to: 90 ms}\nfinite_difference_step: 0.01\nstages:\n"
                               "  - name: in-plane\n    max_evaluations: 60\n    parameters:\n"
@@ -135,6 +156,7 @@ TEST(Fit, RecoversTwoFrequencies) {
   ftire::FitOptions fo;
   fo.threads = 2;
   const ftire::FitSummary s = ftire::run_fit(start, plan, meas, fo);
+  std::cout << s.Report().substr(0, 900) << "\n";  // the figures for the record
   ASSERT_TRUE(s.ok) << s.message;
   EXPECT_LT(s.cost_final, 0.05 * s.cost_initial);
   ASSERT_EQ(s.parameters.size(), 2u);

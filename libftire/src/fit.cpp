@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -274,9 +276,13 @@ class Evaluator {
     return ev;
   }
 
+  // A new warm start for the candidates that follow (a new stage); the cached results of the
+  // old one are dropped, so that within a stage the objective depends on the parameters only.
   void set_warm(std::shared_ptr<const Prepared> p) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (p) warm_ = std::move(p);
+    if (!p) return;
+    warm_ = std::move(p);
+    cache_.clear();
   }
 
  private:
@@ -366,8 +372,12 @@ class StageProblem {
 
   // Residuals at z (and the row-major m x n Jacobian by forward differences, columns in parallel
   // with the base point). False when the point could not be evaluated (rejected, stopped, limit).
-  bool evaluate(const double* z, double* r, double* jac) {
-    const std::vector<double> zb(z, z + n());
+  bool evaluate(const double* z_in, double* r, double* jac) {
+    // a point outside the bounds is evaluated at its projection onto them (Ceres runs without
+    // bounds: with them it line-searches every projected step with full Jacobians)
+    std::vector<double> zb(z_in, z_in + n());
+    for (int j = 0; j < n(); ++j) zb[j] = std::clamp(zb[j], lo_[j], hi_[j]);
+    const double* z = zb.data();
     const bool have_base = last_ok_ && zb == last_z_;
     if (stopped() || (!have_base && limit_reached()) || (jac && limit_reached())) return false;
     std::vector<TireData> cands;
@@ -399,7 +409,7 @@ class StageProblem {
         if (c < best_cost_) {
           best_cost_ = c;
           best_z_ = zb;
-          ev_.set_warm(last_.prepared);
+          best_prepared_ = last_.prepared;
         }
       }
     }
@@ -435,6 +445,7 @@ class StageProblem {
 
   double best_cost() const { return best_cost_; }
   const std::vector<double>& best_z() const { return best_z_; }
+  const std::shared_ptr<const Prepared>& best_prepared() const { return best_prepared_; }
   const Evaluation& last() const { return last_; }
   const Eigen::VectorXd& last_residuals() const { return last_r_; }
   const std::vector<FitParameter>& params() const { return params_; }
@@ -456,6 +467,7 @@ class StageProblem {
   Eigen::VectorXd last_r_;
   double best_cost_ = kInf;
   std::vector<double> best_z_;
+  std::shared_ptr<const Prepared> best_prepared_;
 };
 
 class CeresCost final : public ceres::CostFunction {
@@ -488,16 +500,15 @@ std::string run_ceres(StageProblem& p, std::vector<double>& z, bool dogleg) {
   po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(po);
   problem.AddResidualBlock(new CeresCost(p), nullptr, z.data());
-  for (int j = 0; j < p.n(); ++j) {
-    problem.SetParameterLowerBound(z.data(), j, p.lower()[j]);
-    problem.SetParameterUpperBound(z.data(), j, p.upper()[j]);
-  }
   ceres::Solver::Options so;
   so.trust_region_strategy_type = dogleg ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = 200;
-  so.function_tolerance = 1e-7;
-  so.parameter_tolerance = 1e-6;
+  // the objective carries the preprocessing's small jumps (static values kept or re-solved):
+  // stop at relative changes well below the fit's accuracy (0.5 %) but above that noise:
+  // a relative cost change of 1e-3, a step of 1e-4 of |ln value| (0.04 % of a frequency)
+  so.function_tolerance = 1e-3;
+  so.parameter_tolerance = 1e-4;
   so.gradient_tolerance = 1e-12;
   so.initial_trust_region_radius = 1.0;  // a first step of order one in the (log) solver scale
   so.logging_type = ceres::SILENT;
@@ -507,6 +518,7 @@ std::string run_ceres(StageProblem& p, std::vector<double>& z, bool dogleg) {
   so.callbacks.push_back(&cb);
   ceres::Solver::Summary s;
   ceres::Solve(so, &problem, &s);
+  if (std::getenv("FTIRE_FIT_DEBUG")) std::fprintf(stderr, "%s\n", s.FullReport().c_str());
   std::string words = ceres::TerminationTypeToString(s.termination_type);
   if (p.stopped()) words = "stopped by the user (best so far kept)";
   else if (p.limit_reached() && s.termination_type == ceres::USER_FAILURE) words = "evaluation limit reached";
@@ -645,6 +657,8 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
     }
     S.cost_initial = c;
     p0.residuals(p0.last(), Eigen::VectorXd(p0.m()).data(), &initial_fits[0]);
+    // the first stage starts from the start point's preprocessing at the plan's discretization
+    ev.set_warm(p0.best_prepared());
     progress("initial cost " + fmt(c));
   }
 
@@ -680,11 +694,12 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
     StageProblem prob(ev, layout, plan, st.parameters, stage_base, st.max_evaluations);
     std::vector<double> z_now;
     for (const FitParameter& p : st.parameters) z_now.push_back(StageProblem::to_z(p, values[index_of(p.key)]));
-    ss.cost_initial = prob.cost(z_now.data());
     double best = kInf;
     std::vector<double> best_z = z_now;
+    std::shared_ptr<const Prepared> best_prep;
     std::mt19937_64 rng(plan.seed + 7919 * si);
     std::string words;
+    ss.cost_initial = prob.cost(z_now.data());
     for (int s = 0; s < st.multi_start && !ev.stopped() && !prob.limit_reached(); ++s) {
       std::vector<double> z = z_now;
       if (s > 0)
@@ -698,17 +713,22 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
       const std::string w = ceres_opt ? run_ceres(prob, z, st.optimizer == FitOptimizer::kCeresDogleg)
                                       : run_nlopt(prob, z, st.optimizer, st.max_evaluations - prob.evaluations());
       if (s == 0 || prob.best_cost() < best) words = w;
+      const std::vector<double>& zb = prob.best_z().empty() ? z : prob.best_z();
       ss.start_costs.push_back(prob.best_cost());
       std::vector<double> sol;
-      const std::vector<double>& zb = prob.best_z().empty() ? z : prob.best_z();
       for (int j = 0; j < prob.n(); ++j) sol.push_back(prob.value(j, zb[j]));
       ss.start_solutions.push_back(sol);
       if (prob.best_cost() < best) {
         best = prob.best_cost();
         best_z = zb;
+        best_prep = prob.best_prepared();
       }
       progress("  start " + std::to_string(s + 1) + ": cost " + fmt(prob.best_cost()) + " (" + w + ")");
     }
+    // the next stage's preprocessing starts from this stage's best point (within a stage the
+    // warm start stays fixed, so that the objective is a function of the parameters alone)
+    ev.set_warm(best_prep);
+    if (ss.start_costs.empty()) words = ev.stopped() ? "stopped by the user (best so far kept)" : "evaluation limit reached";
     if (std::isfinite(best) && best <= ss.cost_initial) {
       for (int j = 0; j < prob.n(); ++j) values[index_of(st.parameters[j].key)] = prob.value(j, best_z[j]);
       ss.cost_final = best;

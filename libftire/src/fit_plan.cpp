@@ -198,9 +198,9 @@ FitPlan load_fit_plan(const std::string& path, const TireData& base) {
   plan.finite_difference_step =
       root.quantity_or("finite_difference_step", Dimension::kDimensionless, plan.finite_difference_step, {1e-3, 0.2});
   plan.preprocess_tolerance =
-      root.quantity_or("preprocess_tolerance", Dimension::kDimensionless, plan.preprocess_tolerance, {1e-9, 5e-3});
+      root.quantity_or("preprocess_tolerance", Dimension::kDimensionless, plan.preprocess_tolerance, {1e-9, 1e-2});
   plan.preprocess_warm_tolerance = root.quantity_or("preprocess_warm_tolerance", Dimension::kDimensionless,
-                                                    plan.preprocess_warm_tolerance, {0.0, 3e-2});
+                                                    plan.preprocess_warm_tolerance, {0.0, 1e-2});
   if (auto v = root.optional("seed")) plan.seed = static_cast<unsigned long>(v->number({0.0, 4294967295.0}));
   if (auto v = root.optional("channels")) plan.channels = parse_channels(*v);
   if (auto v = root.optional("window")) plan.window = parse_window(*v);

@@ -579,7 +579,8 @@ const char* to_string(PreprocessTermination t) {
 }
 
 std::string PreprocessOptions::Validate() const {
-  if (!(tolerance > 0.0 && tolerance < 0.005)) return "tolerance must be in (0, 0.005)";
+  // up to the 1 % acceptance of a force target (a fit's re-solves; the residual norm bounds every target)
+  if (!(tolerance > 0.0 && tolerance <= 0.01)) return "tolerance must be in (0, 0.01]";
   if (max_iterations < 1) return "max_iterations must be >= 1";
   if (threads < 1) return "threads must be >= 1";
   if (!(max_static_step > 0.0 && max_static_step <= 0.01))

@@ -61,8 +61,9 @@ expect_rc 1 "load and axle height" -- "$sim" cleat "$tire" --speed 10 --load 300
 expect_none "$tmp/bad6.json" "load and axle height"
 expect_rc 1 "not a cleat" -- "$sim" cleat "$tire" --speed 10 --load 3000 --cleat "$tmp/none.yaml" --json "$tmp/bad7.json"
 expect_none "$tmp/bad7.json" "not a cleat"
-expect_rc 2 "tydex" -- "$sim" cleat "$tire" --speed 10 --load 3000 --cleat 20x10 --tydex "$tmp/t.tdx"
-expect_grep "$tmp/err" "not implemented yet" "TYDEX says it is not implemented"
+# synthetic errors need the TYDEX output; bad input writes no TYDEX file
+expect_rc 2 "noise without tydex" -- "$sim" cleat "$tire" --speed 10 --load 3000 --cleat 20x10 --add-noise 5
+expect_rc 1 "tydex with a bad offset" -- "$sim" cleat "$tire" --speed 10 --load 3000 --cleat 20x10 --tydex "$tmp/t.tdx" --add-offset 3parsecs
 expect_none "$tmp/t.tdx" "tydex"
 
 # ---- sweep: one side-force point (free rolling found first), JSON keys; bad kind exits 1

@@ -5,7 +5,8 @@
 // A fit plan names the free basic-data items (by their key paths in the data file), their bounds,
 // start values and scaling, the channels, time windows and weights per test, and the optimizer
 // of each stage. Every objective evaluation writes the candidate basic data, preprocesses it
-// (warm-started from the nearest earlier solution; cached by the basic-data hash), builds the
+// (warm-started from the stage's start point, keeping its static values within
+// preprocess_warm_tolerance; cached by the basic-data hash), builds the
 // model at the plan's discretization and simulates every test (in parallel). The residual of a
 // test channel over its window is
 //   e_i = (s(t_i) - m_i) - (a + b t_i),    r_i = sqrt(w / n) e_i / sigma
@@ -96,7 +97,11 @@ struct FitPlan {
   FitNuisance nuisance = FitNuisance::kOffsetDrift;
   /// relative finite-difference step (on the log scale: of ln value; linear: of the range), >= 1e-3
   double finite_difference_step = 5e-3;
-  double preprocess_tolerance = 5e-4;  ///< [-] solver tolerance of the candidates' preprocessing
+  /// [-] solver tolerance (residual norm of the static targets) of a candidate's re-solve:
+  /// inside the 1 % acceptance of a force target, but above the floor that a discretization
+  /// other than the one the data came from leaves (about 0.5 %), so that a re-solve ends in a
+  /// few Broyden steps instead of running into its iteration limit
+  double preprocess_tolerance = 8e-3;
   /// [-] a candidate whose static targets are met within this by the nearest earlier solution's
   /// static values keeps them (PreprocessOptions::warm_tolerance)
   double preprocess_warm_tolerance = 1e-2;
