@@ -221,6 +221,42 @@ TEST(Tydex, CleatResultRoundTripAndWAxisMoments) {
   }
 }
 
+// The CSV alternative: columns "name [unit]" (plain names C-axis, _w W-axis), conditions in
+// the YAML sidecar beside it; a sidecar key that does not exist is an error naming the sidecar.
+TEST(Tydex, CsvWithSidecar) {
+  const fs::path d = fresh_dir("csv_sidecar");
+  const std::string csv = (d / "t1.csv").string();
+  ftire::write_text_atomic(csv, "time [ms],fx [kN],fz_w [N],x [m]\n0,0.1,4000,0\n1,0.2,,0.01\n2,0.3,4010,0.02\n");
+  ftire::write_text_atomic((d / "t1.yaml").string(),
+                           "speed: 36 km/h\nload: 4 kN\npressure: 2.5 bar\n"
+                           "cleat: {width: 20 mm, height: 10 mm, profile: round, edge: 2 mm}\nlead_in: 0.3 m\n"
+                           "spin: 30 rad/s\nsynthetic: true\n");
+  const ftire::CleatMeasurement m = ftire::load_cleat_measurement(csv);
+  EXPECT_TRUE(m.synthetic);
+  EXPECT_DOUBLE_EQ(m.conditions.speed, 10.0);
+  EXPECT_DOUBLE_EQ(*m.conditions.load_n, 4000.0);
+  EXPECT_EQ(m.conditions.cleat.cleat.profile, ftire::CleatProfile::kRound);
+  EXPECT_NEAR(m.conditions.rolling_radius_m, 1.0 / 3.0, 1e-15);
+  ASSERT_EQ(m.time_s.size(), 3u);
+  EXPECT_DOUBLE_EQ(m.time_s[2], 0.002);
+  const auto* fx = m.find(ftire::Load::kFx);
+  const auto* fz = m.find(ftire::Load::kFz);
+  ASSERT_TRUE(fx && fz);
+  EXPECT_EQ(fx->axes, ftire::Axes::kC);
+  EXPECT_EQ(fz->axes, ftire::Axes::kW);
+  EXPECT_DOUBLE_EQ(fx->values[1], 200.0);
+  EXPECT_TRUE(std::isnan(fz->values[1]));
+  ftire::write_text_atomic((d / "t1.yaml").string(), "speed: 10\nload: 4000\npressure: 2.5e5\n"
+                                                      "cleat: {width: 0.02, height: 0.01}\nlead_in: 0.3\nspeeed: 3\n");
+  try {
+    ftire::load_cleat_measurement(csv);
+    FAIL();
+  } catch (const ftire::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t1.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("speeed"), std::string::npos) << e.what();
+  }
+}
+
 // Synthetic errors: the offset and drift are exact, the noise has the requested spread.
 TEST(Tydex, SyntheticErrorsHaveTheRequestedSize) {
   ftire::TydexFile f;

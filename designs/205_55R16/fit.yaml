@@ -4,8 +4,11 @@
 # The in-plane modes dominate Fx and Fz after a transversal cleat: first their frequencies (two
 # starts, to see whether the cost has other minima), then frequencies and damping ratios together.
 fit_plan: 1
+# The simulation runs at start.yaml's discretization (100 segments, 10 lines, 2 mm: at the true
+# values it reproduces the finer measurements to about twice their noise; 80 / 5 / 4 mm leaves
+# 40 % of the channels' spread unexplained) and at
 simulation:
-  step: 0.5 ms            # the measurements were simulated at 0.25 ms and a finer mesh
+  step: 0.5 ms            # the measurements were simulated at 0.25 ms and 150 / 10 / 1 mm
 nuisance: offset_drift    # per test and channel, removed exactly in every evaluation
 finite_difference_step: 0.01   # of ln(value): 1 %, well above the preprocessing's noise
 channels: {fx: 1, fz: 1}

@@ -6,8 +6,6 @@
 
 #include <Eigen/Dense>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -518,7 +516,6 @@ std::string run_ceres(StageProblem& p, std::vector<double>& z, bool dogleg) {
   so.callbacks.push_back(&cb);
   ceres::Solver::Summary s;
   ceres::Solve(so, &problem, &s);
-  if (std::getenv("FTIRE_FIT_DEBUG")) std::fprintf(stderr, "%s\n", s.FullReport().c_str());
   std::string words = ceres::TerminationTypeToString(s.termination_type);
   if (p.stopped()) words = "stopped by the user (best so far kept)";
   else if (p.limit_reached() && s.termination_type == ceres::USER_FAILURE) words = "evaluation limit reached";

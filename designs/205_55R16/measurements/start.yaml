@@ -1,6 +1,8 @@
 # SYNTHETIC start data for the shipped fit example (docs/ftire-fit.md): the unchanged basic
 # data of tests/data/ftire/model_205_55R16.yaml (2.5 bar set only) at the fit's discretization
-# (80 segments, 5 contact lines, 4 mm spacing). truth.yaml differs in four modal items.
+# (100 segments, 10 contact lines, 2 mm spacing: at 80 / 5 / 4 mm the cleat forces differ from
+# the finer measurement's by 40 % of their spread even at the true values). truth.yaml differs
+# in four modal items.
 # FTire tire data file, schema version 1 (docs/data-file.md).
 # Basic data. Numbers are SI (m, kg, s, N, Pa gauge, rad, K), the unit in each comment.
 # Preprocessed internal data, if any, follows as a second document after a line ---.
@@ -74,9 +76,9 @@ operating:
   nominal_load: 4500.0  # N
   ambient_temperature: 293.15  # K
 discretization:
-  belt_segments: 80
-  contact_lines: 5
-  contact_spacing: 0.004  # m
+  belt_segments: 100
+  contact_lines: 10
+  contact_spacing: 0.002  # m
   contact_placement: parallel
   random_seed: 1
   max_rim_rotation_per_step: 0.017453292519943295  # rad
@@ -91,33 +93,33 @@ provenance:
 # basic_data_sha256 is the SHA-256 of the first document's bytes and the preprocessing
 # version matches. Values are SI; their meaning is documented by the model.
 preprocessed:
-  basic_data_sha256: "c6e7ae0c2b3e9d1b1bb80969ddc0773e614d975bb4ec534dd387fb2c4d2d1b8d"
+  basic_data_sha256: "26cefa673b22d4364a095259a1058ac6965081f3047353ea102080d68ea66344"
   preprocessing_version: "1"
   hand_parameterized: false
   internal:
     belt_radius_m: 0.304
     belt_width_m: 0.1504
-    belt_pressure_width_m: 0.08006124426132578
+    belt_pressure_width_m: 0.08000001821519723
     belt_pressure_width_pressure_sensitivity: 0.0
     belt_mass_kg: 6.4799999999999995
     belt_reference_pressure_pa: 250000.0
-    belt_radial_stiffness_n_m2: 502990.35243874893
-    belt_radial_stiffness_quadratic_n_m3: 42351917.42569012
+    belt_radial_stiffness_n_m2: 1350716.4602548943
+    belt_radial_stiffness_quadratic_n_m3: 6762431.335595746
     belt_radial_stiffness_cubic_n_m4: 0.0
-    belt_radial_damping_n_s_m2: 324.0028237529925
-    belt_radial_maxwell_stiffness_n_m2: 25149.517621937448
-    belt_radial_maxwell_damping_n_s_m2: 50.2990352438749
-    belt_radial_friction_stiffness_n_m2: 997017.5038794464
-    belt_radial_friction_force_n_m: 997.0175038794464
+    belt_radial_damping_n_s_m2: 323.9999892344801
+    belt_radial_maxwell_stiffness_n_m2: 67535.82301274472
+    belt_radial_maxwell_damping_n_s_m2: 135.07164602548943
+    belt_radial_friction_stiffness_n_m2: 149283.8363614167
+    belt_radial_friction_force_n_m: 149.28383636141672
     belt_radial_pressure_sensitivity: 0.5
     belt_radial_damping_pressure_sensitivity: 0.0
     belt_radial_friction_stiffness_pressure_sensitivity: 0.5
     belt_radial_stiffness_quadratic_pressure_sensitivity: 0.5
     belt_radial_friction_force_pressure_sensitivity: 0.0
-    belt_tangential_stiffness_n_m2: 214300.40298970937
+    belt_tangential_stiffness_n_m2: 214300.4029929817
     belt_tangential_stiffness_quadratic_n_m3: 0.0
     belt_tangential_stiffness_cubic_n_m4: 0.0
-    belt_tangential_damping_n_s_m2: 85.30007771156663
+    belt_tangential_damping_n_s_m2: 85.30007771193927
     belt_tangential_maxwell_stiffness_n_m2: 0.0
     belt_tangential_maxwell_damping_n_s_m2: 0.0
     belt_tangential_friction_stiffness_n_m2: 0.0
@@ -127,10 +129,10 @@ preprocessed:
     belt_tangential_friction_stiffness_pressure_sensitivity: 0.5
     belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.5
     belt_tangential_friction_force_pressure_sensitivity: 0.0
-    belt_lateral_stiffness_n_m2: 271199.99999549973
+    belt_lateral_stiffness_n_m2: 271199.9999982391
     belt_lateral_stiffness_quadratic_n_m3: 0.0
     belt_lateral_stiffness_cubic_n_m4: 0.0
-    belt_lateral_damping_n_s_m2: 95.89999999977931
+    belt_lateral_damping_n_s_m2: 95.90000000055173
     belt_lateral_maxwell_stiffness_n_m2: 0.0
     belt_lateral_maxwell_damping_n_s_m2: 0.0
     belt_lateral_friction_stiffness_n_m2: 0.0
@@ -141,18 +143,18 @@ preprocessed:
     belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.5
     belt_lateral_friction_force_pressure_sensitivity: 0.0
     belt_torsion_to_rim_stiffness_n_rad: 0.0
-    belt_torsion_to_rim_damping_n_s_rad: 4.380406126673875
+    belt_torsion_to_rim_damping_n_s_rad: 4.409982851418723
     belt_torsion_to_rim_pressure_sensitivity: 0.5
     belt_torsion_to_rim_damping_pressure_sensitivity: 0.0
-    belt_bending_to_rim_stiffness_n_rad: 539.6926378581286
+    belt_bending_to_rim_stiffness_n_rad: 376.3767218455555
     belt_bending_to_rim_damping_n_s_rad: 0.0
     belt_bending_to_rim_pressure_sensitivity: 0.0
     belt_bending_to_rim_damping_pressure_sensitivity: 0.0
     belt_extension_stiffness_n: 3008000.0
     belt_extension_pressure_sensitivity: 0.0
-    belt_in_plane_bending_stiffness_n_m2: 23.734608230153288
+    belt_in_plane_bending_stiffness_n_m2: 5.988398524205044
     belt_in_plane_bending_pressure_sensitivity: 0.0
     belt_out_of_plane_bending_stiffness_n_m2: 806.4170818370375
     belt_out_of_plane_bending_pressure_sensitivity: 0.0
-    belt_torsion_stiffness_n_m2: 0.3341403139432562
+    belt_torsion_stiffness_n_m2: 39.97588135481861
     belt_torsion_pressure_sensitivity: 0.0
