@@ -699,9 +699,12 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
     ss.cost_initial = prob.cost(z_now.data());
     for (int s = 0; s < st.multi_start && !ev.stopped() && !prob.limit_reached(); ++s) {
       std::vector<double> z = z_now;
-      if (s > 0)
+      // a random start must be evaluable (preprocessing meets its targets there): up to five draws
+      for (int draw = 0; s > 0 && draw < 5; ++draw) {
         for (int j = 0; j < prob.n(); ++j)
           z[j] = std::uniform_real_distribution<double>(prob.lower()[j], prob.upper()[j])(rng);
+        if (std::isfinite(prob.cost(z.data())) || ev.stopped() || prob.limit_reached()) break;
+      }
       prob.reset_best();
       progress("stage '" + st.name + "' (" + to_string(st.optimizer) + "), start " + std::to_string(s + 1) + " of " +
                std::to_string(st.multi_start));
@@ -843,8 +846,14 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
   for (const FitStageSummary& ss : S.stages) {
     if (ss.start_costs.size() < 2) continue;
     const double best = *std::min_element(ss.start_costs.begin(), ss.start_costs.end());
-    int worse = 0;
-    for (double c : ss.start_costs) worse += c > 1.05 * best + 1e-12;
+    int worse = 0, failed = 0;
+    for (double c : ss.start_costs) {
+      if (!std::isfinite(c)) ++failed;
+      else worse += c > 1.05 * best + 1e-12;
+    }
+    if (failed > 0)
+      S.flags.push_back("multi-start: in stage '" + ss.name + "' " + std::to_string(failed) + " of " +
+                        std::to_string(ss.start_costs.size()) + " starts found no evaluable point");
     if (worse > 0)
       S.flags.push_back("local minima: in stage '" + ss.name + "' " + std::to_string(worse) + " of " +
                         std::to_string(ss.start_costs.size()) + " starts ended at a cost more than 5 % above the best (" +
