@@ -86,8 +86,9 @@ int run_fit_command(const ftire::app::CommonOptions& common, const FitCli& c) {
   p.tool = "ftire-fit";
   p.version = ftire::kVersion;
   p.date = ftire::app::today_utc();
-  p.inputs.clear();
-  for (const std::string& in : inputs) p.inputs.push_back({in, ftire::sha256_hex(ftire::read_text_file(in))});
+  // the hashes taken when the files were read (a CSV measurement's covers its sidecar too)
+  p.inputs = {{c.tire, ftire::sha256_hex(ftire::read_text_file(c.tire))}, {c.plan, plan.sha256}};
+  for (const ftire::CleatMeasurement& m : meas) p.inputs.push_back({m.path, m.sha256});
   std::string notes = std::string(s.complete ? "Fitted" : "INCOMPLETE fit (stopped early; best result so far)") +
                       " by ftire-fit from " + c.tire + " with the plan " + c.plan + " against " +
                       std::to_string(meas.size()) + " cleat tests: cost " + ftire::format_display(s.cost_initial) +

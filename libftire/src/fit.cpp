@@ -31,8 +31,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
-const char* unit_of(Dimension d) { return si_unit(d); }
-
 // ---- residual layout ------------------------------------------------------------------------
 
 // One compared channel of one test over its window.
@@ -666,9 +664,11 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
       if (all[k].key == key) return static_cast<int>(k);
     return -1;
   };
-  const auto data_with = [&](const std::vector<double>& vals, const std::vector<std::string>& except) {
-    TireData d = current;
-    TireData copy = current;
+  // `src` with the free items (but those in `except`) at `vals`; tables as factors on src's
+  const auto data_with = [&](const TireData& src, const std::vector<double>& vals,
+                             const std::vector<std::string>& except) {
+    TireData d = src;
+    TireData copy = src;
     const auto items = fit_detail::basic_data_items(copy);
     for (std::size_t k = 0; k < all.size(); ++k) {
       if (std::find(except.begin(), except.end(), all[k].key) != except.end()) continue;
@@ -686,7 +686,7 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
     std::vector<std::string> keys;
     for (const FitParameter& p : st.parameters) keys.push_back(p.key);
     // the stage's tables are applied by the stage problem on the file's tables: leave them out
-    const TireData stage_base = data_with(values, keys);
+    const TireData stage_base = data_with(current, values, keys);
     const Layout layout = make_layout(plan, meas, st.channels);
     StageProblem prob(ev, layout, plan, st.parameters, stage_base, st.max_evaluations);
     std::vector<double> z_now;
@@ -743,10 +743,8 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
 
   // the final point: residuals, Jacobian over every free item, covariance (plan channels)
   {
-    std::vector<std::string> all_keys;
-    for (const FitParameter& p : all) all_keys.push_back(p.key);
-    const TireData final_base = data_with(values, all_keys);
-    StageProblem pf(ev, report_layout, plan, all, final_base, std::numeric_limits<int>::max());
+    // every item is set by the problem itself, so its base is `current` (the file's tables)
+    StageProblem pf(ev, report_layout, plan, all, current, std::numeric_limits<int>::max());
     std::vector<double> z;
     for (std::size_t k = 0; k < all.size(); ++k) z.push_back(StageProblem::to_z(all[k], values[k]));
     const int n = pf.n(), m = pf.m();
@@ -818,7 +816,7 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
       FitParameterResult pr;
       pr.key = all[k].key;
       pr.scale = all[k].scale;
-      pr.unit = all[k].scale ? "-" : unit_of(all[k].dimension);
+      pr.unit = all[k].scale ? "-" : si_unit(all[k].dimension);
       pr.initial = initial_values[k];
       pr.fitted = values[k];
       pr.stage = stage_of[k];
@@ -867,15 +865,7 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
   if (stopped || ev.stopped()) S.flags.push_back("incomplete: stopped by the user; the best result so far is reported");
   else if (!S.complete) S.flags.push_back("incomplete: an evaluation limit was reached before convergence");
   S.ok = std::isfinite(S.cost_final);
-  S.fitted = base.basic;
-  {
-    TireData copy = base.basic;
-    const auto items = fit_detail::basic_data_items(copy);
-    for (std::size_t k = 0; k < all.size(); ++k) {
-      const fit_detail::BasicDataItem* it = fit_detail::find_item(items, all[k].key);
-      fit_detail::set_parameter(S.fitted, all[k], values[k], it && it->table ? it->table : nullptr);
-    }
-  }
+  S.fitted = data_with(base.basic, values, {});
   S.wall_time_s = seconds_since(t_start);
   return S;
 }

@@ -10,16 +10,18 @@
 
 namespace ftire {
 
+namespace {
+// the plan's optimizer names
+constexpr std::pair<const char*, FitOptimizer> kOptimizers[] = {
+    {"ceres_lm", FitOptimizer::kCeresLevenbergMarquardt}, {"ceres_dogleg", FitOptimizer::kCeresDogleg},
+    {"nlopt_bobyqa", FitOptimizer::kNloptBobyqa},          {"nlopt_sbplx", FitOptimizer::kNloptSbplx},
+    {"nlopt_crs2", FitOptimizer::kNloptCrs2},              {"nlopt_direct_l", FitOptimizer::kNloptDirectL},
+    {"nlopt_mlsl", FitOptimizer::kNloptMlsl}};
+}  // namespace
+
 const char* to_string(FitOptimizer o) {
-  switch (o) {
-    case FitOptimizer::kCeresLevenbergMarquardt: return "ceres_lm";
-    case FitOptimizer::kCeresDogleg: return "ceres_dogleg";
-    case FitOptimizer::kNloptBobyqa: return "nlopt_bobyqa";
-    case FitOptimizer::kNloptSbplx: return "nlopt_sbplx";
-    case FitOptimizer::kNloptCrs2: return "nlopt_crs2";
-    case FitOptimizer::kNloptDirectL: return "nlopt_direct_l";
-    case FitOptimizer::kNloptMlsl: return "nlopt_mlsl";
-  }
+  for (const auto& [name, opt] : kOptimizers)
+    if (opt == o) return name;
   return "?";
 }
 
@@ -103,26 +105,14 @@ std::string nearest_keys(const std::vector<BasicDataItem>& items, const std::str
 
 }  // namespace fit_detail
 
-double basic_data_value(const TireData& data, const std::string& key) {
-  TireData copy = data;
-  const auto items = fit_detail::basic_data_items(copy);
-  const fit_detail::BasicDataItem* it = fit_detail::find_item(items, key);
-  if (!it) throw InputError("no basic-data item '" + key + "' (nearest: " + fit_detail::nearest_keys(items, key) + ")");
-  return it->scalar ? *it->scalar : it->table->front();
-}
-
 namespace {
 
 FitOptimizer parse_optimizer(const YamlValue& v) {
-  const std::string s = v.choice({"ceres_lm", "ceres_dogleg", "nlopt_bobyqa", "nlopt_sbplx", "nlopt_crs2",
-                                  "nlopt_direct_l", "nlopt_mlsl"});
-  static const std::pair<const char*, FitOptimizer> k[] = {
-      {"ceres_lm", FitOptimizer::kCeresLevenbergMarquardt}, {"ceres_dogleg", FitOptimizer::kCeresDogleg},
-      {"nlopt_bobyqa", FitOptimizer::kNloptBobyqa},          {"nlopt_sbplx", FitOptimizer::kNloptSbplx},
-      {"nlopt_crs2", FitOptimizer::kNloptCrs2},              {"nlopt_direct_l", FitOptimizer::kNloptDirectL},
-      {"nlopt_mlsl", FitOptimizer::kNloptMlsl}};
-  for (const auto& [name, o] : k)
-    if (s == name) return o;
+  std::vector<std::string> names;
+  for (const auto& [name, opt] : kOptimizers) names.push_back(name);
+  const std::string s = v.choice(names);
+  for (const auto& [name, opt] : kOptimizers)
+    if (s == name) return opt;
   return FitOptimizer::kCeresLevenbergMarquardt;
 }
 

@@ -82,9 +82,7 @@ void check_conditions(CleatMeasurement& m, const std::string& label) {
 }
 
 CleatProfile profile_from(const std::string& s, const SourceLocation& where, const std::string& item) {
-  if (s == "rect") return CleatProfile::kRect;
-  if (s == "trapezoid") return CleatProfile::kTrapezoid;
-  if (s == "round") return CleatProfile::kRound;
+  if (const auto p = parse_cleat_profile(s)) return *p;
   throw InputError(where, item, "rect, trapezoid or round", "'" + s + "'");
 }
 
@@ -286,10 +284,6 @@ CleatMeasurement load_csv_measurement(const std::string& path, const std::string
   return m;
 }
 
-std::string upper_profile(CleatProfile p) {
-  return p == CleatProfile::kRect ? "rect" : p == CleatProfile::kTrapezoid ? "trapezoid" : "round";
-}
-
 }  // namespace
 
 CleatMeasurement load_cleat_measurement(const std::string& path) {
@@ -321,7 +315,7 @@ TydexFile cleat_test_tydex(const CleatTestResult& r, const CleatTestOptions& o, 
   entry(f.constants, "CLEATWID", "Cleat width", "m", num(o.cleat.cleat.width));
   entry(f.constants, "CLEATHGT", "Cleat height", "m", num(o.cleat.cleat.height));
   entry(f.constants, "CLEATANG", "Cleat angle from transversal", "deg", num(o.cleat.angle_rad * 180.0 / std::numbers::pi));
-  entry(f.constants, "CLEATPRF", "Cleat profile", "-", upper_profile(o.cleat.cleat.profile));
+  entry(f.constants, "CLEATPRF", "Cleat profile", "-", to_string(o.cleat.cleat.profile));
   entry(f.constants, "CLEATEDG", "Cleat edge chamfer or radius", "m", num(o.cleat.cleat.edge));
   entry(f.constants, "RIG", "Test rig", "-", o.drum_radius_m ? "drum" : "flat");
   if (o.drum_radius_m) entry(f.constants, "DRUMRAD", "Drum radius", "m", num(*o.drum_radius_m));

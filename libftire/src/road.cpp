@@ -606,10 +606,6 @@ RoadSpec read_road_value(const YamlValue& root) {
 
 // --- writing road files --------------------------------------------------------------------
 
-const char* profile_name(CleatProfile p) {
-  return p == CleatProfile::kRect ? "rect" : p == CleatProfile::kTrapezoid ? "trapezoid" : "round";
-}
-
 // a YAML single-quoted scalar: quotes inside are doubled
 std::string yaml_quoted(const std::string& s) {
   std::string q = "'";
@@ -640,7 +636,7 @@ std::string write_spec(const FlatRoadSpec& s) {
 
 std::string write_spec(const CleatSpec& s) {
   YamlWriter w("cleat");
-  w.number("width", s.cleat.width).number("height", s.cleat.height).line("profile", profile_name(s.cleat.profile));
+  w.number("width", s.cleat.width).number("height", s.cleat.height).line("profile", to_string(s.cleat.profile));
   if (s.cleat.profile != CleatProfile::kRect) w.number("edge", s.cleat.edge);
   w.number("angle", s.angle_rad).number("x", s.x_m).number("y", s.y_m);
   if (s.length_m) w.number("length", *s.length_m);
@@ -695,7 +691,7 @@ std::string write_spec(const DrumSpec& s) {
     std::string list;
     for (const DrumCleat& c : s.cleats) {
       list += "\n  - {width: " + format_number(c.cleat.width) + ", height: " + format_number(c.cleat.height) +
-              ", profile: " + profile_name(c.cleat.profile);
+              ", profile: " + to_string(c.cleat.profile);
       if (c.cleat.profile != CleatProfile::kRect) list += ", edge: " + format_number(c.cleat.edge);
       list += ", angle: " + format_number(c.angle_rad) + "}";
     }

@@ -890,6 +890,21 @@ bool TireDataFile::preprocessed_is_current(std::string_view current_version) con
          preprocessed->preprocessing_version == current_version;
 }
 
+const char* to_string(CleatProfile p) {
+  switch (p) {
+    case CleatProfile::kRect: return "rect";
+    case CleatProfile::kTrapezoid: return "trapezoid";
+    case CleatProfile::kRound: return "round";
+  }
+  return "rect";
+}
+
+std::optional<CleatProfile> parse_cleat_profile(std::string_view name) {
+  for (CleatProfile p : {CleatProfile::kRect, CleatProfile::kTrapezoid, CleatProfile::kRound})
+    if (name == to_string(p)) return p;
+  return std::nullopt;
+}
+
 bool is_valid_mode_name(std::string_view name) {
   if (name == "in_plane_rotation" || name == "in_plane_translation" ||
       name == "out_of_plane_translation" || name == "out_of_plane_rotation")

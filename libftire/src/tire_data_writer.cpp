@@ -73,15 +73,6 @@ class Emitter {
 
 std::string pad(int n) { return std::string(static_cast<std::size_t>(n), ' '); }
 
-const char* profile_name(CleatProfile p) {
-  switch (p) {
-    case CleatProfile::kRect: return "rect";
-    case CleatProfile::kTrapezoid: return "trapezoid";
-    case CleatProfile::kRound: return "round";
-  }
-  return "rect";
-}
-
 void emit_curve(Emitter& e, int indent, const ForceDeflection& c) {
   e.numbers(pad(indent), "deflection", c.deflection, Dimension::kLength);
   e.numbers(pad(indent), "fz", c.fz, Dimension::kForce);
@@ -92,7 +83,7 @@ void emit_cleat(Emitter& e, int indent, const Cleat& c) {
   const std::string in = pad(indent + 2);
   e.number(in, "width", c.width, Dimension::kLength);
   e.number(in, "height", c.height, Dimension::kLength);
-  e.word(in, "profile", profile_name(c.profile));
+  e.word(in, "profile", to_string(c.profile));
   e.number(in, "edge", c.edge, Dimension::kLength);
 }
 

@@ -117,10 +117,6 @@ struct FitPlan {
 /// exist nearby), bounds must contain the start value, log scaling needs a positive lower bound.
 FitPlan load_fit_plan(const std::string& path, const TireData& base);
 
-/// The current value of a key path in `data` (SI; a table: its first entry), for reports.
-/// Throws InputError for an unknown key.
-double basic_data_value(const TireData& data, const std::string& key);
-
 struct FitOptions {
   int threads = 2;  ///< >= 1: tests and finite-difference columns in parallel
   /// set from another thread (a signal handler): the fit stops at the next evaluation and

@@ -114,6 +114,10 @@ struct ForceDeflection {
 };
 
 enum class CleatProfile { kRect, kTrapezoid, kRound };
+/// "rect", "trapezoid", "round" (as files write them).
+const char* to_string(CleatProfile p);
+/// The profile of one of those names, or nullopt.
+std::optional<CleatProfile> parse_cleat_profile(std::string_view name);
 
 /// A cleat (obstacle bar) pressed into the tire.
 struct Cleat {
