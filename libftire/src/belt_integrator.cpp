@@ -111,7 +111,10 @@ BeltStepSummary BeltIntegrator::step(BeltState& state, const BeltConditions& c, 
   for (int it = 0; it < options_.max_iterations; ++it) {
     a1 = (q1 - q0 - h * v0 - h * h * (0.5 - beta_) * a0) / bh2;
     v1 = v0 + h * ((1.0 - gamma_) * a0 + gamma_ * a1);
-    evaluate_belt(model_, c, state, q1, v1, h, true, eval_);
+    // The belt's Jacobian only where the step's matrix is (re)factorized: a modified-Newton
+    // iteration reuses the factorization and needs the force alone.
+    const bool jacobian_needed = !factorized || !options_.reuse_factorization;
+    evaluate_belt(model_, c, state, q1, v1, h, jacobian_needed, eval_);
     if (load) {
       eval_.force += load->force;
       if (load->stiffness.nonZeros() > 0) eval_.force += load->stiffness * (q1 - load->position);
@@ -140,6 +143,9 @@ BeltStepSummary BeltIntegrator::step(BeltState& state, const BeltConditions& c, 
     if (solver_->band && !refactor) {
       dq = solver_->band->solve(-r);
     } else if (solver_->band) {
+      // the same configuration again, now with its Jacobian (r is kept: the force would be the
+      // same; eval_ is evaluated afresh in the next iteration)
+      if (!jacobian_needed) evaluate_belt(model_, c, state, q1, v1, h, true, eval_);
       factorized = true;
       CyclicBandSolver& b = *solver_->band;
       b.set_zero();

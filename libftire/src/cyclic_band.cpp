@@ -49,14 +49,30 @@ void CyclicBandSolver::add_diagonal(const Eigen::VectorXd& d, double scale) {
 }
 
 bool CyclicBandSolver::factorize() {
-  // Gaussian elimination of B with partial pivoting inside the band. Row r of lu_ holds the
-  // columns r - w .. r + 2w; an interchange of rows k and p (k <= p <= k + w) moves the columns
-  // k .. k + 2w, which both rows hold.
+  const int w = w_, m = n_ - w_;
+  // The border: D = A(0:w, 0:w), R = A(0:w, w:n), C = A(w:n, 0:w) (band entries next to the
+  // cut plus the wrap-around corners), read before the elimination moves rows.
+  d_.resize(w, w);
+  for (int r = 0; r < w; ++r)
+    for (int c = 0; c < w; ++c) d_(r, c) = band(r, c);
+  r_.setZero(w, m);
+  x_.setZero(m, w);
+  for (int r = 0; r < w; ++r)
+    for (int c = w; c <= r + w; ++c) r_(r, c - w) = band(r, c);
+  r_.rightCols(w) += top_right_;
+  for (int r = w; r < 2 * w; ++r)
+    for (int c = r - w; c < w; ++c) x_(r - w, c) = band(r, c);
+  x_.bottomRows(w) += bottom_left_;
+
+  // Gaussian elimination of the inner band A(w:n, w:n) with partial pivoting inside the band.
+  // Row r of lu_ holds the columns r - w .. r + 2w; an interchange of rows k and p
+  // (k <= p <= k + w) moves the columns k .. k + 2w, which both rows hold. Columns below w (the
+  // border) are never touched.
   lu_ = rows_;
   const auto at = [&](int r, int c) -> double& {
     return lu_[static_cast<std::size_t>(r) * width_ + (c - r + w_)];
   };
-  for (int k = 0; k < n_; ++k) {
+  for (int k = w; k < n_; ++k) {
     const int last = std::min(n_ - 1, k + w_);
     int p = k;
     for (int r = k + 1; r <= last; ++r)
@@ -69,80 +85,79 @@ bool CyclicBandSolver::factorize() {
     if (!(std::abs(pivot) > 0.0) || !std::isfinite(pivot)) return false;
     for (int j = 1; k + j <= last; ++j) {
       const int r = k + j;
-      const double m = at(r, k) / pivot;
-      multipliers_[static_cast<std::size_t>(k) * w_ + (j - 1)] = m;
+      const double mult = at(r, k) / pivot;
+      multipliers_[static_cast<std::size_t>(k) * w_ + (j - 1)] = mult;
       at(r, k) = 0.0;
-      if (m == 0.0) continue;
-      for (int c = k + 1; c <= c_end; ++c) at(r, c) -= m * at(k, c);
+      if (mult == 0.0) continue;
+      for (int c = k + 1; c <= c_end; ++c) at(r, c) -= mult * at(k, c);
     }
   }
-  // Woodbury for the corners: U = [E_1 C_tr, E_n C_bl], V = [E_n, E_1]
-  z_ = Eigen::MatrixXd::Zero(n_, 2 * w_);
-  z_.topLeftCorner(w_, w_) = top_right_;
-  z_.bottomRightCorner(w_, w_) = bottom_left_;
-  band_solve_block(z_);
-  Eigen::MatrixXd s = Eigen::MatrixXd::Identity(2 * w_, 2 * w_);
-  s.topRows(w_) += z_.bottomRows(w_);  // V^T Z: rows n - w .. n - 1 ...
-  s.bottomRows(w_) += z_.topRows(w_);  // ... then rows 0 .. w - 1
-  capacitance_.compute(s);
+  // X = A_inner^{-1} C (w right-hand sides), then the Schur complement S = D - R X.
+  band_solve_block(x_);
+  capacitance_.compute(d_ - r_ * x_);
   const double det = capacitance_.determinant();
-  return std::isfinite(det) && det != 0.0;
+  return std::isfinite(det) && det != 0.0 && x_.allFinite();
 }
 
 void CyclicBandSolver::band_solve(Eigen::Ref<Eigen::VectorXd> b) const {
+  // b holds the inner unknowns w .. n - 1 (b(i) is unknown w + i)
+  const int o = w_;
   const auto at = [&](int r, int c) {
     return lu_[static_cast<std::size_t>(r) * width_ + (c - r + w_)];
   };
   // forward: the interchanges and multipliers in elimination order
-  for (int k = 0; k < n_; ++k) {
+  for (int k = o; k < n_; ++k) {
     const int p = pivots_[static_cast<std::size_t>(k)];
-    if (p != k) std::swap(b(k), b(p));
-    const double bk = b(k);
+    if (p != k) std::swap(b(k - o), b(p - o));
+    const double bk = b(k - o);
     if (bk == 0.0) continue;
     const int last = std::min(n_ - 1, k + w_);
     for (int j = 1; k + j <= last; ++j)
-      b(k + j) -= multipliers_[static_cast<std::size_t>(k) * w_ + (j - 1)] * bk;
+      b(k + j - o) -= multipliers_[static_cast<std::size_t>(k) * w_ + (j - 1)] * bk;
   }
   // backward: U has the diagonal and 2w superdiagonals
-  for (int k = n_ - 1; k >= 0; --k) {
-    double s = b(k);
+  for (int k = n_ - 1; k >= o; --k) {
+    double s = b(k - o);
     const int c_end = std::min(n_ - 1, k + 2 * w_);
-    for (int c = k + 1; c <= c_end; ++c) s -= at(k, c) * b(c);
-    b(k) = s / at(k, k);
+    for (int c = k + 1; c <= c_end; ++c) s -= at(k, c) * b(c - o);
+    b(k - o) = s / at(k, k);
   }
 }
 
 void CyclicBandSolver::band_solve_block(Eigen::MatrixXd& b) const {
   // the same as band_solve on every column, row by row so that the inner loops run over the
   // right-hand sides (contiguous in a row-major copy)
+  const int o = w_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x = b;
   const auto at = [&](int r, int c) {
     return lu_[static_cast<std::size_t>(r) * width_ + (c - r + w_)];
   };
-  for (int k = 0; k < n_; ++k) {
+  for (int k = o; k < n_; ++k) {
     const int p = pivots_[static_cast<std::size_t>(k)];
-    if (p != k) x.row(k).swap(x.row(p));
+    if (p != k) x.row(k - o).swap(x.row(p - o));
     const int last = std::min(n_ - 1, k + w_);
     for (int j = 1; k + j <= last; ++j) {
-      const double m = multipliers_[static_cast<std::size_t>(k) * w_ + (j - 1)];
-      if (m != 0.0) x.row(k + j) -= m * x.row(k);
+      const double mult = multipliers_[static_cast<std::size_t>(k) * w_ + (j - 1)];
+      if (mult != 0.0) x.row(k + j - o) -= mult * x.row(k - o);
     }
   }
-  for (int k = n_ - 1; k >= 0; --k) {
+  for (int k = n_ - 1; k >= o; --k) {
     const int c_end = std::min(n_ - 1, k + 2 * w_);
-    for (int c = k + 1; c <= c_end; ++c) x.row(k) -= at(k, c) * x.row(c);
-    x.row(k) /= at(k, k);
+    for (int c = k + 1; c <= c_end; ++c) x.row(k - o) -= at(k, c) * x.row(c - o);
+    x.row(k - o) /= at(k, k);
   }
   b = x;
 }
 
 Eigen::VectorXd CyclicBandSolver::solve(const Eigen::VectorXd& b) const {
-  Eigen::VectorXd y = b;
-  band_solve(y);
-  Eigen::VectorXd vy(2 * w_);
-  vy.head(w_) = y.tail(w_);
-  vy.tail(w_) = y.head(w_);
-  return y - z_ * capacitance_.solve(vy);
+  // [D R; C A_in] [x_b; x_in] = [b_b; b_in]:  y = A_in^{-1} b_in,
+  // x_b = S^{-1} (b_b - R y),  x_in = y - X x_b
+  Eigen::VectorXd x(n_);
+  x.tail(n_ - w_) = b.tail(n_ - w_);
+  band_solve(x.tail(n_ - w_));
+  x.head(w_) = capacitance_.solve(b.head(w_) - r_ * x.tail(n_ - w_));
+  x.tail(n_ - w_) -= x_ * x.head(w_);
+  return x;
 }
 
 Eigen::MatrixXd CyclicBandSolver::dense() const {

@@ -240,7 +240,12 @@ class Evaluator {
       const auto t0 = Clock::now();
       CleatTestOptions o = meas_[j].conditions;
       o.step_s = plan_.step_s;
-      o.duration_s = meas_[j].time_s.back() + plan_.step_s;
+      // up to the test's window end (no later sample is compared), one step beyond for the
+      // interpolation
+      const FitTestSettings* ts = settings_for(plan_, meas_[j]);
+      const FitWindow w = ts && ts->window ? *ts->window : plan_.window;
+      o.duration_s = std::min(meas_[j].time_s.back(), meas_[j].cleat_time_s() + w.to_s) +
+                     plan_.step_s;
       o.simulation.max_rim_rotation_per_step = cands[i].discretization.max_rim_rotation_per_step;
       try {
         CleatTestResult r = run_cleat_test(*models[i], o);

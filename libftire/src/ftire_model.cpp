@@ -190,7 +190,7 @@ bool FTireSimulation::advance(double hs, int depth, FTireStepSummary& summary,
   load.velocity = b.velocity + hs * b.acceleration;
   ContactOptions predict;
   predict.time_step = hs;
-  ContactResult predicted;
+  ContactResult& predicted = predicted_;  // a member: its buffers are reused
   evaluate_contact(model_.belt(), model_.tread(), road_, t1, k.pose, load.position, load.velocity,
                    state_.tread, predict, predicted);
   load.force = std::move(predicted.force);

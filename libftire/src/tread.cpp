@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <random>
 #include <sstream>
 
@@ -56,43 +55,123 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
   return m;
 }
 
-// Everything of an element's kinematics the force and the geometric stiffness need.
-struct Local {
+// The belt line at one circumferential station (segment i, fraction s): everything of an
+// element's kinematics that does not depend on its lateral position. The elements of one station
+// (one per contact line) share it, so it is computed once per station.
+struct Station {
   int nodes[4];
   double n[4], dn[4];
+  Eigen::Vector3d p;  // belt-line point, rim frame
   Eigen::Vector3d t, m, normal;
-  double m_norm = 0.0, beta = 0.0, kappa = 0.0, c_kappa = 0.0, a = 0.0;
+  double m_norm = 0.0, beta = 0.0, kappa = 0.0, sin_beta = 0.0, cos_beta = 1.0;
+  Eigen::Matrix3d dn_dt;  // dn/dT = (I - n n^T) S / |m|
 };
 
-Local local_kinematics(const BeltModel& belt, const TreadElement& e, const Eigen::VectorXd& q,
-                       Eigen::Vector3d* position) {
-  Local l;
+Station station_kinematics(const BeltModel& belt, const TreadElement& e, const Eigen::VectorXd& q) {
+  Station st;
   const int n_nodes = belt.node_count();
   const double r = belt.radius();
-  const double delta = belt.angle_step();
-  catmull_rom(e.s, l.n, l.dn);
+  catmull_rom(e.s, st.n, st.dn);
   const Eigen::Vector3d e_r(e.sin_theta, 0.0, e.cos_theta);
   const Eigen::Vector3d e_t(e.cos_theta, 0.0, -e.sin_theta);
-  Eigen::Vector3d p = r * e_r;
-  l.t = r * delta * e_t;
+  st.p = r * e_r;
+  st.t = r * belt.angle_step() * e_t;
   for (int a = 0; a < 4; ++a) {
     const int k = ((e.segment - 1 + a) % n_nodes + n_nodes) % n_nodes;
-    l.nodes[a] = k;
+    st.nodes[a] = k;
     const Eigen::Vector3d u = q.segment<3>(kBeltDofPerNode * k) - belt.reference_position(k);
-    p += l.n[a] * u;
-    l.t += l.dn[a] * u;
-    l.beta += l.n[a] * q(kBeltDofPerNode * k + kBeltTorsion);
-    l.kappa += l.n[a] * q(kBeltDofPerNode * k + kBeltBending);
+    st.p += st.n[a] * u;
+    st.t += st.dn[a] * u;
+    st.beta += st.n[a] * q(kBeltDofPerNode * k + kBeltTorsion);
+    st.kappa += st.n[a] * q(kBeltDofPerNode * k + kBeltBending);
   }
-  l.m = normal_map() * l.t;
-  l.m_norm = l.m.norm();
-  l.normal = l.m / l.m_norm;
+  st.m = normal_map() * st.t;
+  st.m_norm = st.m.norm();
+  st.normal = st.m / st.m_norm;
+  st.sin_beta = std::sin(st.beta);
+  st.cos_beta = std::cos(st.beta);
+  st.dn_dt = (Eigen::Matrix3d::Identity() - st.normal * st.normal.transpose()) * normal_map() /
+             st.m_norm;
+  return st;
+}
+
+// X = P + eta cos(beta) e_y + a n,  a = eta sin(beta) + kappa c_kappa + h.
+struct Offset {
+  double c_kappa = 0.0, a = 0.0;
+};
+
+Offset element_offset(const BeltModel& belt, const Station& st, const TreadElement& e) {
+  Offset o;
   const double b = belt.parameters().width;
-  l.c_kappa = b * ((e.eta / b) * (e.eta / b) - 1.0 / 12.0);
-  l.a = e.eta * std::sin(l.beta) + l.kappa * l.c_kappa + e.height;
-  if (position)
-    *position = p + e.eta * std::cos(l.beta) * Eigen::Vector3d::UnitY() + l.a * l.normal;
-  return l;
+  o.c_kappa = b * ((e.eta / b) * (e.eta / b) - 1.0 / 12.0);
+  o.a = e.eta * st.sin_beta + st.kappa * o.c_kappa + e.height;
+  return o;
+}
+
+Eigen::Vector3d element_position(const Station& st, const TreadElement& e, const Offset& o) {
+  return st.p + e.eta * st.cos_beta * Eigen::Vector3d::UnitY() + o.a * st.normal;
+}
+
+// The Jacobian in station form. Node a's 3 x 5 block of dX/dq is n_a B + dn_a C with
+//   B = [I | dX/dbeta | c_kappa n],  C = [a dn/dT | 0 | 0],
+// so dX/dq = R W with R = [B C] (3 x 10) per element and W = [n_a I_5; dn_a I_5] per station.
+// Products J^T K J summed over a station's elements are W^T (sum R^T K R) W: the 10 x 10 sum
+// per element, the expansion to 20 x 20 once per station.
+using Reduced = Eigen::Matrix<double, 3, 10>;
+using Reduced10 = Eigen::Matrix<double, 10, 10>;
+using Local20 = Eigen::Matrix<double, 20, 20>;
+
+Reduced reduced_jacobian(const Station& st, const TreadElement& e, const Offset& o) {
+  Reduced r = Reduced::Zero();
+  r.block<3, 3>(0, 0).setIdentity();
+  r.col(kBeltTorsion) = -e.eta * st.sin_beta * Eigen::Vector3d::UnitY() +
+                        e.eta * st.cos_beta * st.normal;
+  r.col(kBeltBending) = o.c_kappa * st.normal;
+  r.block<3, 3>(0, 5) = o.a * st.dn_dt;
+  return r;
+}
+
+// d^2 (F . X) / dq^2 with F fixed, in station form (the same W as the Jacobian). X depends
+// nonlinearly on q through the normal n(T) and the torsion beta. With phi = F . n(m), m = S T,
+// r = |m|:
+//   grad_m phi = (F - phi n) / r,
+//   hess_m phi = -(F n^T + n F^T) / r^2 - phi (I - 3 n n^T) / r^2,
+// and F . X = F . P + eta cos(beta) F_y + a phi. T carries the dn weights, beta and kappa the n
+// weights, so the blocks are (dn-pos, dn-pos) a hess_T, (dn-pos, n-beta) da/dbeta grad_T,
+// (dn-pos, n-kappa) c_kappa grad_T (and their transposes), (n-beta, n-beta) d2(F.X)/dbeta^2.
+Reduced10 reduced_geometric_stiffness(const Station& st, const TreadElement& e, const Offset& o,
+                                      const Eigen::Vector3d& f) {
+  const Eigen::Matrix3d s = normal_map();
+  const double r = st.m_norm;
+  const double phi = f.dot(st.normal);
+  const Eigen::Vector3d grad_t = s.transpose() * ((f - phi * st.normal) / r);
+  const Eigen::Matrix3d hess_m =
+      (-(f * st.normal.transpose() + st.normal * f.transpose()) -
+       phi * (Eigen::Matrix3d::Identity() - 3.0 * st.normal * st.normal.transpose())) /
+      (r * r);
+  const double da_dbeta = e.eta * st.cos_beta;
+  const double d2_beta = -e.eta * st.cos_beta * f.y() - e.eta * st.sin_beta * phi;
+  Reduced10 g = Reduced10::Zero();
+  g.block<3, 3>(5, 5) = o.a * s.transpose() * hess_m * s;
+  g.block<3, 1>(5, kBeltTorsion) = da_dbeta * grad_t;
+  g.block<1, 3>(kBeltTorsion, 5) = da_dbeta * grad_t.transpose();
+  g.block<3, 1>(5, kBeltBending) = o.c_kappa * grad_t;
+  g.block<1, 3>(kBeltBending, 5) = o.c_kappa * grad_t.transpose();
+  g(kBeltTorsion, kBeltTorsion) = d2_beta;
+  return g;
+}
+
+// blk += W^T m W: block (a, b) = sum over the weights u, v in {n, dn} of u_a v_b m_uv.
+void add_expanded(const Station& st, const Reduced10& m, Local20& blk) {
+  for (int a = 0; a < 4; ++a) {
+    const double wa[2] = {st.n[a], st.dn[a]};
+    for (int b = 0; b < 4; ++b) {
+      const double wb[2] = {st.n[b], st.dn[b]};
+      blk.block<5, 5>(5 * a, 5 * b) +=
+          (wa[0] * wb[0]) * m.block<5, 5>(0, 0) + (wa[0] * wb[1]) * m.block<5, 5>(0, 5) +
+          (wa[1] * wb[0]) * m.block<5, 5>(5, 0) + (wa[1] * wb[1]) * m.block<5, 5>(5, 5);
+    }
+  }
 }
 
 }  // namespace
@@ -232,56 +311,25 @@ TreadState initial_tread_state(const TreadModel& tread) {
 TreadKinematics tread_kinematics(const BeltModel& belt, const TreadElement& element,
                                  const Eigen::VectorXd& q) {
   TreadKinematics k;
-  const Local l = local_kinematics(belt, element, q, &k.position);
-  // dn/dT = (I - n n^T) S / |m|
-  const Eigen::Matrix3d dn_dt =
-      (Eigen::Matrix3d::Identity() - l.normal * l.normal.transpose()) * normal_map() / l.m_norm;
-  const Eigen::Vector3d dx_dbeta = -element.eta * std::sin(l.beta) * Eigen::Vector3d::UnitY() +
-                                   element.eta * std::cos(l.beta) * l.normal;
+  const Station st = station_kinematics(belt, element, q);
+  const Offset o = element_offset(belt, st, element);
+  k.position = element_position(st, element, o);
+  const Reduced r = reduced_jacobian(st, element, o);
   for (int a = 0; a < 4; ++a) {
-    k.nodes[a] = l.nodes[a];
-    k.jacobian.block<3, 3>(0, 5 * a) =
-        l.n[a] * Eigen::Matrix3d::Identity() + l.a * l.dn[a] * dn_dt;
-    k.jacobian.col(5 * a + kBeltTorsion) = l.n[a] * dx_dbeta;
-    k.jacobian.col(5 * a + kBeltBending) = l.n[a] * l.c_kappa * l.normal;
+    k.nodes[a] = st.nodes[a];
+    k.jacobian.block<3, 5>(0, 5 * a) = st.n[a] * r.leftCols<5>() + st.dn[a] * r.rightCols<5>();
   }
   return k;
 }
 
-// d^2 (F . X) / dq^2 with F fixed: X depends nonlinearly on q through the normal n(T) and the
-// torsion beta. With phi = F . n(m), m = S T, r = |m|:
-//   grad_m phi = (F - phi n) / r,
-//   hess_m phi = -(F n^T + n F^T) / r^2 - phi (I - 3 n n^T) / r^2,
-// and F . X = F . P + eta cos(beta) F_y + a phi, a = eta sin(beta) + kappa c_kappa + h.
 Eigen::Matrix<double, 20, 20> tread_geometric_stiffness(const BeltModel& belt,
                                                         const TreadElement& element,
                                                         const Eigen::VectorXd& q,
                                                         const Eigen::Vector3d& f) {
-  const Local l = local_kinematics(belt, element, q, nullptr);
-  const Eigen::Matrix3d s = normal_map();
-  const double r = l.m_norm;
-  const double phi = f.dot(l.normal);
-  const Eigen::Vector3d grad_t = s.transpose() * ((f - phi * l.normal) / r);
-  const Eigen::Matrix3d hess_m =
-      (-(f * l.normal.transpose() + l.normal * f.transpose()) -
-       phi * (Eigen::Matrix3d::Identity() - 3.0 * l.normal * l.normal.transpose())) /
-      (r * r);
-  const Eigen::Matrix3d hess_t = s.transpose() * hess_m * s;
-  const double da_dbeta = element.eta * std::cos(l.beta);
-  const double d2_beta = -element.eta * std::cos(l.beta) * f.y() -
-                         element.eta * std::sin(l.beta) * phi;
-  Eigen::Matrix<double, 20, 20> g = Eigen::Matrix<double, 20, 20>::Zero();
-  for (int a = 0; a < 4; ++a) {
-    for (int b = 0; b < 4; ++b) {
-      g.block<3, 3>(5 * a, 5 * b) = l.a * l.dn[a] * l.dn[b] * hess_t;
-      const Eigen::Vector3d pb = l.dn[a] * l.n[b] * grad_t;  // d2/(dp_a dbeta_b), per unit
-      g.block<3, 1>(5 * a, 5 * b + kBeltTorsion) = da_dbeta * pb;
-      g.block<1, 3>(5 * b + kBeltTorsion, 5 * a) = da_dbeta * pb.transpose();
-      g.block<3, 1>(5 * a, 5 * b + kBeltBending) = l.c_kappa * pb;
-      g.block<1, 3>(5 * b + kBeltBending, 5 * a) = l.c_kappa * pb.transpose();
-      g(5 * a + kBeltTorsion, 5 * b + kBeltTorsion) = l.n[a] * l.n[b] * d2_beta;
-    }
-  }
+  const Station st = station_kinematics(belt, element, q);
+  Local20 g = Local20::Zero();
+  add_expanded(st, reduced_geometric_stiffness(st, element, element_offset(belt, st, element), f),
+               g);
   return g;
 }
 
@@ -293,7 +341,13 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
   const int n_nodes = belt.node_count();
   const auto& elements = tread.elements();
   out.force.setZero(n_dof);
-  out.state.elements.assign(elements.size(), TreadElementState{});
+  // Reused buffers: only the entries still marked in contact need resetting (a fresh 20k-element
+  // state per call cost more than the contact itself, mostly in page faults).
+  if (out.state.elements.size() != elements.size())
+    out.state.elements.assign(elements.size(), TreadElementState{});
+  else
+    for (TreadElementState& s : out.state.elements)
+      if (s.in_contact) s = TreadElementState{};
   out.total_force.setZero();
   out.total_moment.setZero();
   out.elements_in_contact = out.elements_sliding = out.elements_tested = 0;
@@ -301,13 +355,15 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
   out.damping_power = out.clipped_normal_power = 0.0;
   out.patch_min.setConstant(std::numeric_limits<double>::infinity());
   out.patch_max.setConstant(-std::numeric_limits<double>::infinity());
-  std::vector<Eigen::Triplet<double>> tk, tc;
+  // Elements of one segment share its four nodes: their tangent blocks are summed per segment
+  // (in station form per station, expanded once per station) and scattered once. A few hundred
+  // elements touch, but only a dozen segments. Elements come ordered by segment and station.
   struct SegmentBlock {
-    bool used = false;
+    int segment = -1;
     int nodes[4] = {0, 0, 0, 0};
-    Eigen::Matrix<double, 20, 20> k, c;
+    Local20 k, c;
   };
-  std::map<int, SegmentBlock> blocks;  // by segment, in segment order (deterministic)
+  std::vector<SegmentBlock> blocks;
 
   const bool quasi_static = !std::isfinite(options.time_step);
   // A quasi-static step has no rates; the shear update then uses a long pseudo step so that its
@@ -339,13 +395,51 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
     near[static_cast<std::size_t>(i)] = lowest <= bound;
   }
 
+  // The current station: its kinematics, its elements' summed generalized forces R^T F and
+  // tangents R^T K R (+ geometric), and the station rates sum n_a q_dot_a, sum dn_a q_dot_a.
+  Station st;
+  int st_segment = -1;
+  double st_s = -1.0;
+  bool st_touched = false, st_rates = false;
+  Eigen::Matrix<double, 10, 1> st_force;
+  Reduced10 st_k, st_c;
+  Eigen::Matrix<double, 5, 1> qd_n = Eigen::Matrix<double, 5, 1>::Zero(), qd_dn = qd_n;
+  const bool dynamic_tangent = options.with_jacobians && !quasi_static;
+  const auto flush_station = [&]() {
+    if (!st_touched) return;
+    st_touched = false;
+    for (int a = 0; a < 4; ++a)
+      out.force.segment<5>(kBeltDofPerNode * st.nodes[a]) +=
+          st.n[a] * st_force.head<5>() + st.dn[a] * st_force.tail<5>();
+    if (!options.with_jacobians) return;
+    if (blocks.empty() || blocks.back().segment != st_segment) {
+      SegmentBlock& blk = blocks.emplace_back();
+      blk.segment = st_segment;
+      for (int a = 0; a < 4; ++a) blk.nodes[a] = st.nodes[a];
+      blk.k.setZero();
+      blk.c.setZero();
+    }
+    add_expanded(st, st_k, blocks.back().k);
+    if (dynamic_tangent) add_expanded(st, st_c, blocks.back().c);
+  };
+
   for (std::size_t idx = 0; idx < elements.size(); ++idx) {
     const TreadElement& e = elements[idx];
     if (!near[static_cast<std::size_t>(e.segment)]) continue;
     ++out.elements_tested;
+    if (e.segment != st_segment || e.s != st_s) {
+      flush_station();
+      st = station_kinematics(belt, e, q);
+      st_segment = e.segment;
+      st_s = e.s;
+      st_rates = false;
+      st_force.setZero();
+      st_k.setZero();
+      st_c.setZero();
+    }
     // position first; the Jacobian only for elements that touch
-    Eigen::Vector3d x_local;
-    local_kinematics(belt, e, q, &x_local);
+    const Offset off = element_offset(belt, st, e);
+    const Eigen::Vector3d x_local = element_position(st, e, off);
     const Eigen::Vector3d xw = rim.position + rot * x_local;
     const double spacing = tread.parameters().plane_spacing;
     // the plane height is the mean of three heights within +-spacing: above their bound, no touch
@@ -356,16 +450,23 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
     const Eigen::Vector3d& nr = plane.normal;
     const double penetration = nr.z() * (plane.height_m - xw.z());
     if (!(penetration > 0.0)) continue;
-    const TreadKinematics kin = tread_kinematics(belt, e, q);
+    const Reduced jr = reduced_jacobian(st, e, off);
 
-    // local velocity: X_dot = J q_dot in the rim frame
-    Eigen::Matrix<double, 20, 1> qd;
-    for (int a = 0; a < 4; ++a) qd.segment<5>(5 * a) = v.segment<5>(kBeltDofPerNode * kin.nodes[a]);
-    const Eigen::Vector3d x_dot = kin.jacobian * qd;
+    // local velocity: X_dot = J q_dot = R W q_dot in the rim frame
+    if (!st_rates) {
+      st_rates = true;
+      qd_n.setZero();
+      qd_dn.setZero();
+      for (int a = 0; a < 4; ++a) {
+        qd_n += st.n[a] * v.segment<5>(kBeltDofPerNode * st.nodes[a]);
+        qd_dn += st.dn[a] * v.segment<5>(kBeltDofPerNode * st.nodes[a]);
+      }
+    }
+    const Eigen::Vector3d x_dot = jr.leftCols<5>() * qd_n + jr.rightCols<5>() * qd_dn;
     const RoadSample sample = road.sample(xw.x(), xw.y(), t);
     const Eigen::Vector3d xw_dot =
         quasi_static ? Eigen::Vector3d::Zero().eval()
-                     : (rim.velocity + omega_x * (rot * kin.position) + rot * x_dot).eval();
+                     : (rim.velocity + omega_x * (rot * x_local) + rot * x_dot).eval();
     const Eigen::Vector3d vs = quasi_static ? Eigen::Vector3d::Zero().eval()
                                             : sample.surface_velocity_mps;
     const double penetration_rate = -nr.dot(xw_dot - vs);
@@ -455,9 +556,8 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
 
     const Eigen::Vector3d fw = fn * nr + basis * ssr.force;
     const Eigen::Vector3d f_rim = rot.transpose() * fw;
-    Eigen::Matrix<double, 20, 1> fl = kin.jacobian.transpose() * f_rim;
-    for (int a = 0; a < 4; ++a)
-      out.force.segment<5>(kBeltDofPerNode * kin.nodes[a]) += fl.segment<5>(5 * a);
+    st_force.noalias() += jr.transpose() * f_rim;
+    st_touched = true;
 
     out.total_force += fw;
     out.total_moment += (xw - rim.position).cross(fw);
@@ -480,27 +580,21 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
     const Eigen::Matrix3d c_rim = rot.transpose() * cw * rot;
     // The term d(J q_dot)/dq of the rate is left out of the tangent (it vanishes at rest and is
     // of the order of the belt's deformation rate, not the rolling speed).
-    // Elements of one segment share its four nodes: their 20 x 20 blocks are summed per segment
-    // and scattered once (a few hundred elements touch, but only a dozen segments).
-    SegmentBlock& blk = blocks[e.segment];
-    if (!blk.used) {
-      blk.used = true;
-      blk.k.setZero();
-      blk.c.setZero();
-      for (int a = 0; a < 4; ++a) blk.nodes[a] = kin.nodes[a];
-    }
     // small fixed-size products, coefficient by coefficient (no GEMM kernel set-up)
-    const Eigen::Matrix<double, 3, 20> kj = k_rim.lazyProduct(kin.jacobian);
-    blk.k.noalias() += kin.jacobian.transpose().lazyProduct(kj);
-    blk.k += tread_geometric_stiffness(belt, e, q, f_rim);
-    if (!quasi_static) {
-      const Eigen::Matrix<double, 3, 20> cj = c_rim.lazyProduct(kin.jacobian);
-      blk.c.noalias() += kin.jacobian.transpose().lazyProduct(cj);
+    const Reduced kj = k_rim.lazyProduct(jr);
+    st_k.noalias() += jr.transpose().lazyProduct(kj);
+    st_k += reduced_geometric_stiffness(st, e, off, f_rim);
+    if (dynamic_tangent) {
+      const Reduced cj = c_rim.lazyProduct(jr);
+      st_c.noalias() += jr.transpose().lazyProduct(cj);
     }
   }
+  flush_station();
+  std::vector<Eigen::Triplet<double>> tk, tc;
   if (options.with_jacobians) {
-    for (const auto& [segment, blk] : blocks) {
-      (void)segment;
+    tk.reserve(blocks.size() * 400);
+    if (dynamic_tangent) tc.reserve(blocks.size() * 400);
+    for (const SegmentBlock& blk : blocks) {
       for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b)
           for (int r = 0; r < 5; ++r)
@@ -508,7 +602,7 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
               const int gi = kBeltDofPerNode * blk.nodes[a] + r;
               const int gj = kBeltDofPerNode * blk.nodes[b] + c;
               tk.emplace_back(gi, gj, blk.k(5 * a + r, 5 * b + c));
-              if (!quasi_static) tc.emplace_back(gi, gj, blk.c(5 * a + r, 5 * b + c));
+              if (dynamic_tangent) tc.emplace_back(gi, gj, blk.c(5 * a + r, 5 * b + c));
             }
     }
   }

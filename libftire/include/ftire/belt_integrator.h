@@ -37,7 +37,8 @@ struct BeltIntegratorOptions {
   double position_tolerance = 1e-13;
   /// Modified Newton: keep the step Jacobian's factorization over the iterations of a step and
   /// refactorize only when the residual falls by less than half in an iteration (the converged
-  /// solution is the same; only the path to it differs)
+  /// solution is the same; only the path to it differs). Iterations on a kept factorization
+  /// evaluate the belt forces without their Jacobian.
   bool reuse_factorization = true;
   std::string Validate() const;
 };

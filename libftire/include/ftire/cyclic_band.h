@@ -4,15 +4,18 @@
 // the wrap-around corners that couple the first and the last w rows and columns, of a general
 // (non-symmetric) matrix A.
 //
-// What it exploits. A = B + U V^T, where B is the plain band part and the corners are a low-rank
-// term: with E_1 = the first w columns of the identity and E_n the last w,
-//   A = B + E_1 C_tr E_n^T + E_n C_bl E_1^T,   U = [E_1 C_tr, E_n C_bl], V = [E_n, E_1]  (rank 2w).
-// B is factorized by Gaussian elimination with partial pivoting inside the band (row interchanges
-// widen the upper band to 2w, as in LAPACK's gbtrf), O(n w^2); then Z = B^{-1} U (2w band solves)
-// and the capacitance matrix S = I + V^T Z (2w x 2w, dense LU). A solve is the Woodbury formula
-//   x = y - Z S^{-1} (V^T y),  y = B^{-1} b,
+// What it exploits. The first w unknowns (the "cut" through the ring) are ordered last in
+// thought: with b = 0..w-1 the border and i = w..n-1 the inner unknowns,
+//   A = [D R; C A_in],
+// A_in is a plain band matrix (the cut removes the wrap-around), R and C are nonzero only next to
+// the cut and in the corners. A_in is factorized by Gaussian elimination with partial pivoting
+// inside the band (row interchanges widen the upper band to 2w, as in LAPACK's gbtrf),
+// O(n w^2); then X = A_in^{-1} C (w band solves) and the Schur complement S = D - R X (w x w,
+// dense LU). A solve is
+//   y = A_in^{-1} b_i,  x_b = S^{-1} (b_b - R y),  x_i = y - X x_b,
 // O(n w) per right-hand side. Everything is O(n) for a fixed w, against the fill-in of a general
-// sparse LU on the wrapped pattern.
+// sparse LU on the wrapped pattern; the border costs w band solves per factorization (a
+// Woodbury splitting of both corners would cost 2w).
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
@@ -37,8 +40,8 @@ class CyclicBandSolver {
   /// A += scale * diag(d).
   void add_diagonal(const Eigen::VectorXd& d, double scale);
 
-  /// Factorizes the current A; false when a pivot of B or the capacitance matrix is zero (or not
-  /// finite): A (or this splitting of it) is singular.
+  /// Factorizes the current A; false when a pivot of A_in or the Schur complement is zero (or
+  /// not finite): A (or this splitting of it) is singular.
   bool factorize();
   /// x = A^{-1} b after a successful factorize().
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
@@ -60,8 +63,9 @@ class CyclicBandSolver {
   std::vector<double> multipliers_;  // l(k, j), j = 1..w
   std::vector<int> pivots_;
   Eigen::MatrixXd top_right_, bottom_left_;  // C_tr (w x w), C_bl (w x w)
-  Eigen::MatrixXd z_;                        // B^{-1} U (n x 2w)
-  Eigen::PartialPivLU<Eigen::MatrixXd> capacitance_;
+  Eigen::MatrixXd d_, r_;  // the border's D (w x w) and R (w x (n - w))
+  Eigen::MatrixXd x_;      // A_in^{-1} C ((n - w) x w)
+  Eigen::PartialPivLU<Eigen::MatrixXd> capacitance_;  // of the Schur complement S
 };
 
 }  // namespace ftire

@@ -143,6 +143,7 @@ class FTireSimulation {
   FTireState state_;
   FTireOutput output_;
   ContactResult contact_;
+  ContactResult predicted_;  // the contact processor at the predicted end of a substep
   std::unique_ptr<BeltIntegrator> integrator_;
 };
 

@@ -124,12 +124,12 @@ class TreadModel {
 
 /// A contact element's memory between steps.
 struct TreadElementState {
-  bool in_contact = false;
   Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  ///< [m] world point of the shear tip
-  bool sticking = true;  ///< stick/slip memory flag
   /// [N] normal force of the last step: it sets the shear damping floor of this step (frozen
   /// over the step, so the force stays smooth in q and q_dot)
   double normal_force = 0.0;
+  bool in_contact = false;
+  bool sticking = true;  ///< stick/slip memory flag
   bool operator==(const TreadElementState&) const = default;
 };
 
@@ -200,7 +200,8 @@ struct ContactOptions {
 
 /// The contact processor for one step ending at time t [s]: belt configuration (q, q_dot) in
 /// the rim frame, rim pose at t, previous element states. Out-of-contact elements lose their
-/// anchors. Elements whose belt segment is higher above the road's max_height over the segment's box
+/// anchors. `out` may be reused from call to call: its buffers are kept (entries of
+/// out.state.elements left marked in contact are reset). Elements whose belt segment is higher above the road's max_height over the segment's box
 /// than any of its surface points can reach are not evaluated (rapid proximity test).
 void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road& road, double t,
                       const RimPose& rim, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
