@@ -710,6 +710,9 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
           z[j] = std::uniform_real_distribution<double>(prob.lower()[j], prob.upper()[j])(rng);
         if (std::isfinite(prob.cost(z.data())) || ev.stopped() || prob.limit_reached()) break;
       }
+      // A random start is far from the stage's start: its candidates are preprocessed warm from
+      // its own preprocessing (fixed for this start's run), not re-solved from the far point.
+      if (s > 0 && prob.last().prepared) ev.set_warm(prob.last().prepared);
       prob.reset_best();
       progress("stage '" + st.name + "' (" + to_string(st.optimizer) + "), start " + std::to_string(s + 1) + " of " +
                std::to_string(st.multi_start));

@@ -293,47 +293,53 @@ FreeRolling find_free_rolling(const FTireModel& model, const FTireState& standin
                               const FTireSimulationOptions& simulation, double run_m,
                               double step_s) {
   FreeRolling fr;
-  double w0 = speed / r_guess, w1 = speed / (0.99 * r_guess);
-  Eigen::Vector3d f0, m0, f1, m1;
   const long n = std::max(5L, std::lround(run_m / speed / step_s));
-  const auto roll = [&](double omega, Eigen::Vector3d& f, Eigen::Vector3d& m) {
+  struct Point {
+    double w = 0.0;  // [rad/s] spin
+    Eigen::Vector3d f, m;
+  };
+  const auto roll = [&](double omega, Point& p) {
     const StraightRun run = straight_run(model, standing, height, speed, 0.0, omega, pressure,
                                          simulation, n, std::max(1L, n / 5), step_s);
     if (!run.converged) fr.message = "free rolling run: " + run.message;
-    f = run.force;
-    m = run.moment;
+    p.w = omega;
+    p.f = run.force;
+    p.m = run.moment;
+    if (run.converged) ++fr.runs;
     return run.converged;
   };
-  if (!roll(w0, f0, m0)) return fr;
-  ++fr.runs;
-  for (int it = 0; it < 4; ++it) {
-    if (!roll(w1, f1, m1)) return fr;
-    ++fr.runs;
-    // M_y is close to linear in Omega near free rolling (the longitudinal slip stiffness)
-    const double tol = 1e-3 * std::max(1.0, std::abs(f1.z())) * 0.3;  // [N m] ~ 1e-3 Fz r
-    if (std::abs(m1.y()) <= tol || m1.y() == m0.y()) {
-      fr.converged = std::abs(m1.y()) <= tol;
-      break;
+  // M_y is close to linear in Omega near free rolling (the longitudinal slip stiffness), but the
+  // tread's stick/slip bends it: secant steps (at most 5 % of the spin each) until M_y changes
+  // sign, then the Illinois variant of regula falsi on the bracket, which cannot leave it.
+  Point a, b;
+  if (!roll(speed / r_guess, a) || !roll(speed / (0.99 * r_guess), b)) return fr;
+  const auto tol = [](const Point& p) { return 1e-3 * std::max(1.0, std::abs(p.f.z())) * 0.3; };
+  double ma = a.m.y();  // M_y at a, halved by the Illinois rule
+  bool bracket = (a.m.y() > 0.0) != (b.m.y() > 0.0);
+  for (int it = 0; it < 8 && std::abs(b.m.y()) > tol(b) && b.m.y() != ma; ++it) {
+    double w = b.w - b.m.y() * (b.w - a.w) / (b.m.y() - ma);
+    if (!bracket) w = std::clamp(w, 0.95 * b.w, 1.05 * b.w);
+    Point c;
+    if (!roll(w, c)) return fr;
+    if (bracket && (c.m.y() > 0.0) == (b.m.y() > 0.0)) {
+      ma *= 0.5;  // b's side again: keep a, halve its weight
+    } else {
+      bracket = bracket || (c.m.y() > 0.0) != (b.m.y() > 0.0);
+      a = b;
+      ma = a.m.y();
     }
-    const double w2 = w1 - m1.y() * (w1 - w0) / (m1.y() - m0.y());
-    w0 = w1;
-    m0 = m1;
-    f0 = f1;
-    w1 = w2;
+    b = c;
   }
-  if (!fr.converged) {
-    const double tol = 1e-3 * std::max(1.0, std::abs(f1.z())) * 0.3;
-    fr.converged = std::abs(m1.y()) <= tol;
-  }
+  fr.converged = std::abs(b.m.y()) <= tol(b);
   if (!fr.converged) {
     std::ostringstream m;
-    m << "free rolling not found: M_y = " << m1.y() << " N m after " << fr.runs << " runs";
+    m << "free rolling not found: M_y = " << b.m.y() << " N m after " << fr.runs << " runs";
     fr.message = m.str();
   }
-  fr.spin_rad_s = w1;
-  fr.rolling_radius_m = speed / w1;
-  fr.force_c = f1;
-  fr.moment_c = m1;
+  fr.spin_rad_s = b.w;
+  fr.rolling_radius_m = speed / b.w;
+  fr.force_c = b.f;
+  fr.moment_c = b.m;
   return fr;
 }
 

@@ -30,8 +30,10 @@ struct BeltIntegratorOptions {
   double spectral_radius = 1.0;  ///< rho_inf in [0, 1]: high-frequency amplification
   int max_iterations = 25;       ///< Newton iterations per step
   /// converged when |r|_inf <= residual_tolerance * (1 + |M a1|_inf + |f1|_inf + |f0|_inf)
-  /// [relative; the scale includes the large, balanced pre-tension and pressure forces]
-  double residual_tolerance = 1e-11;
+  /// [relative; the scale includes the large, balanced pre-tension and pressure forces]. 1e-9
+  /// leaves |r| of about 1e-6 N on the default tire: at the step matrix's mass term m / (beta h^2)
+  /// (1e6 N/m and more) a position error below 1e-12 m
+  double residual_tolerance = 1e-9;
   /// ...or when the Newton correction |dq|_inf <= position_tolerance [m, rad] after the
   /// residual has been evaluated at least once
   double position_tolerance = 1e-13;
