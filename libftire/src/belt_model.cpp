@@ -308,7 +308,10 @@ void evaluate_belt(const BeltModel& model, const BeltConditions& c, const BeltSt
   out.dissipation_power = 0.0;
   out.rim_force.setZero();
   out.rim_moment.setZero();
-  Triplets tk, tc;
+  Triplets& tk = out.stiffness_triplets;
+  Triplets& tc = out.damping_triplets;
+  tk.clear();
+  tc.clear();
   if (with_jacobians) {
     tk.reserve(static_cast<std::size_t>(n) * 330);
     tc.reserve(static_cast<std::size_t>(n) * 24);

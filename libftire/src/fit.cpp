@@ -577,6 +577,10 @@ std::string run_nlopt(StageProblem& p, std::vector<double>& z, FitOptimizer o, i
       case nlopt::XTOL_REACHED: words = "converged: relative parameter change below 1e-5"; break;
       case nlopt::MAXEVAL_REACHED: words = "evaluation limit reached"; break;
       case nlopt::STOPVAL_REACHED: words = "cost target reached"; break;
+      case nlopt::MAXTIME_REACHED: words = "time limit reached"; break;
+      // BOBYQA and the global methods report plain success when their own criterion (the
+      // final trust-region radius, the search's end) is met
+      case nlopt::SUCCESS: words = "converged (NLopt's own stopping criterion)"; break;
       default: words = "NLopt result " + std::to_string(static_cast<int>(r)); break;
     }
   } catch (const nlopt::forced_stop&) {

@@ -242,8 +242,10 @@ struct BeltForces {
   /// update makes c_m q_m_dot the mean Maxwell force of the step). The internal-state parts are
   /// zero for a frozen (h = 0) or relaxed (h = +infinity) evaluation.
   double dissipation_power = 0.0;
-  /// assembly workspaces: the Jacobians' pattern repeats, so later calls skip the sort
+  /// assembly workspaces: the Jacobians' pattern repeats, so later calls skip the sort (and the
+  /// triplet lists keep their memory: half a megabyte per call for 100 nodes)
   TripletScatter stiffness_scatter, damping_scatter;
+  std::vector<Eigen::Triplet<double>> stiffness_triplets, damping_triplets;
 };
 
 /// Assembles the generalized forces at (q, v) for the step from `previous` (its positions and
