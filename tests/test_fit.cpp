@@ -139,6 +139,36 @@ std::vector<ftire::CleatMeasurement> truth_tests(const fs::path& dir) {
   return out;
 }
 
+// The multi-start diagnosis on hand-made stage results: a start far above the best cost is a
+// local minimum; two starts at the same cost but 2 % apart in an item are a flat or rough valley
+// (the shipped fit's first stage did that: 0.1088 and 0.1083, frequencies apart); 0.1 % apart is
+// not flagged (the threshold is 1 %).
+TEST(FitDiagnostics, MultiStartSpreadIsFlagged) {
+  ftire::FitStage stage;
+  stage.name = "s";
+  ftire::FitParameter a, b;
+  a.key = "modal[0].modes.in_plane_rotation.frequency";
+  b.key = "modal[0].modes.in_plane_translation.frequency";
+  stage.parameters = {a, b};
+  ftire::FitStageSummary ss;
+  ss.name = "s";
+  ss.start_costs = {0.1088, 0.10833, 0.2};
+  ss.start_solutions = {{41.0, 78.0}, {40.2, 78.05}, {35.0, 90.0}};
+  const std::vector<std::string> f = ftire::multi_start_flags(ss, stage);
+  int cost_flags = 0, spread_rot = 0, spread_trans = 0;
+  for (const std::string& x : f) {
+    cost_flags += x.find("more than 5 % above") != std::string::npos;
+    spread_rot += x.find("apart in " + a.key) != std::string::npos;
+    spread_trans += x.find("apart in " + b.key) != std::string::npos;
+  }
+  EXPECT_EQ(cost_flags, 1);
+  EXPECT_EQ(spread_rot, 1);    // 41.0 vs 40.2: 2 %
+  EXPECT_EQ(spread_trans, 0);  // 78.0 vs 78.05: 0.06 % (the 0.2 start is not near the best)
+  ss.start_costs = {0.1, 0.1};
+  ss.start_solutions = {{40.0, 78.0}, {40.04, 78.0}};
+  EXPECT_TRUE(ftire::multi_start_flags(ss, stage).empty());
+}
+
 // Noise-free at the fit's resolution, starting 4 % and 3 % off: both frequencies come back
 // within 0.5 % (the figure for this case; what is left is the optimizer's stopping
 // tolerance on the finite-difference Jacobian of a simulation).

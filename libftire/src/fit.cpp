@@ -600,6 +600,42 @@ std::string fmt(double x, int sig = 5) { return format_display(x, sig); }
 
 }  // namespace
 
+std::vector<std::string> multi_start_flags(const FitStageSummary& ss, const FitStage& stage) {
+  std::vector<std::string> flags;
+  if (ss.start_costs.size() < 2) return flags;
+  const double best = *std::min_element(ss.start_costs.begin(), ss.start_costs.end());
+  const auto near_best = [&](double c) { return std::isfinite(c) && c <= 1.05 * best + 1e-12; };
+  int worse = 0, failed = 0;
+  for (double c : ss.start_costs) {
+    if (!std::isfinite(c)) ++failed;
+    else worse += !near_best(c);
+  }
+  if (failed > 0)
+    flags.push_back("multi-start: in stage '" + ss.name + "' " + std::to_string(failed) + " of " +
+                    std::to_string(ss.start_costs.size()) + " starts found no evaluable point");
+  if (worse > 0)
+    flags.push_back("local minima: in stage '" + ss.name + "' " + std::to_string(worse) + " of " +
+                    std::to_string(ss.start_costs.size()) + " starts ended at a cost more than 5 % above the best (" +
+                    fmt(best) + ")");
+  // Starts that end at about the same cost but apart in an item: a flat or rough valley, the
+  // result depends on where the optimizer started (1 % apart: far beyond the few 1e-4 a
+  // converged point moves with the noise of the simulation and the preprocessing)
+  for (std::size_t j = 0; j < stage.parameters.size(); ++j) {
+    double lo = kInf, hi = -kInf;
+    for (std::size_t k = 0; k < ss.start_costs.size() && k < ss.start_solutions.size(); ++k) {
+      if (!near_best(ss.start_costs[k]) || j >= ss.start_solutions[k].size()) continue;
+      lo = std::min(lo, ss.start_solutions[k][j]);
+      hi = std::max(hi, ss.start_solutions[k][j]);
+    }
+    const double spread = hi > lo ? (hi - lo) / std::max(std::abs(hi), std::abs(lo)) : 0.0;
+    if (spread > 0.01)
+      flags.push_back("local minima: in stage '" + ss.name + "' starts within 5 % of the best cost ended " +
+                      fmt(100.0 * spread, 3) + " % apart in " + stage.parameters[j].key +
+                      " (a flat or rough valley: the result depends on the start)");
+  }
+  return flags;
+}
+
 FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vector<CleatMeasurement>& meas,
                    const FitOptions& options) {
   const auto t_start = Clock::now();
@@ -853,22 +889,8 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
                             fmt(S.correlation(a, b), 3) + ")");
   }
   // multi-start spread
-  for (const FitStageSummary& ss : S.stages) {
-    if (ss.start_costs.size() < 2) continue;
-    const double best = *std::min_element(ss.start_costs.begin(), ss.start_costs.end());
-    int worse = 0, failed = 0;
-    for (double c : ss.start_costs) {
-      if (!std::isfinite(c)) ++failed;
-      else worse += c > 1.05 * best + 1e-12;
-    }
-    if (failed > 0)
-      S.flags.push_back("multi-start: in stage '" + ss.name + "' " + std::to_string(failed) + " of " +
-                        std::to_string(ss.start_costs.size()) + " starts found no evaluable point");
-    if (worse > 0)
-      S.flags.push_back("local minima: in stage '" + ss.name + "' " + std::to_string(worse) + " of " +
-                        std::to_string(ss.start_costs.size()) + " starts ended at a cost more than 5 % above the best (" +
-                        fmt(best) + ")");
-  }
+  for (std::size_t si = 0; si < S.stages.size() && si < plan.stages.size(); ++si)
+    for (std::string& f : multi_start_flags(S.stages[si], plan.stages[si])) S.flags.push_back(std::move(f));
   if (S.rejected > 0)
     S.flags.push_back("rejected candidates: " + std::to_string(S.rejected) + " (first: " + S.rejections.front() + ")");
   S.complete = !stopped && !ev.stopped();

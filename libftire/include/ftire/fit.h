@@ -166,6 +166,11 @@ struct FitStageSummary {
   std::vector<std::vector<double>> start_solutions;  ///< SI values of every start's end
 };
 
+/// The multi-start flags of one stage (part of FitSummary::flags): starts that found no
+/// evaluable point; starts ending more than 5 % above the best cost (local minima); starts
+/// within 5 % of the best cost whose items lie more than 1 % apart (a flat or rough valley).
+std::vector<std::string> multi_start_flags(const FitStageSummary& stage_summary, const FitStage& stage);
+
 struct FitSummary {
   bool complete = false;  ///< false: stopped (Ctrl-C) or evaluation limit; best so far reported
   bool ok = false;        ///< a finite cost was reached
