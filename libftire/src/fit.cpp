@@ -56,6 +56,12 @@ const FitTestSettings* settings_for(const FitPlan& plan, const CleatMeasurement&
   return nullptr;
 }
 
+// The compared window of one test: its own, or the plan's.
+FitWindow window_for(const FitPlan& plan, const CleatMeasurement& m) {
+  const FitTestSettings* s = settings_for(plan, m);
+  return s && s->window ? *s->window : plan.window;
+}
+
 Layout make_layout(const FitPlan& plan, const std::vector<CleatMeasurement>& meas,
                    const std::optional<std::vector<FitChannel>>& stage_channels) {
   Layout L;
@@ -65,7 +71,7 @@ Layout make_layout(const FitPlan& plan, const std::vector<CleatMeasurement>& mea
     const double wt = s ? s->weight : 1.0;
     const std::vector<FitChannel>& chans =
         stage_channels ? *stage_channels : (s && s->channels ? *s->channels : plan.channels);
-    const FitWindow w = s && s->window ? *s->window : plan.window;
+    const FitWindow w = window_for(plan, me);
     const double tc = me.cleat_time_s();
     for (const FitChannel& c : chans) {
       if (!(c.weight * wt > 0.0)) continue;
@@ -242,9 +248,8 @@ class Evaluator {
       o.step_s = plan_.step_s;
       // up to the test's window end (no later sample is compared), one step beyond for the
       // interpolation
-      const FitTestSettings* ts = settings_for(plan_, meas_[j]);
-      const FitWindow w = ts && ts->window ? *ts->window : plan_.window;
-      o.duration_s = std::min(meas_[j].time_s.back(), meas_[j].cleat_time_s() + w.to_s) +
+      o.duration_s = std::min(meas_[j].time_s.back(),
+                              meas_[j].cleat_time_s() + window_for(plan_, meas_[j]).to_s) +
                      plan_.step_s;
       o.simulation.max_rim_rotation_per_step = cands[i].discretization.max_rim_rotation_per_step;
       try {
