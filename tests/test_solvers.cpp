@@ -194,3 +194,113 @@ TEST(ModalSolver, RankOneTermMatchesDenseGeneralizedProblem) {
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense(Kd, Eigen::MatrixXd(mass.asDiagonal()));
   for (int j = 0; j < opt.modes; ++j) EXPECT_NEAR(sol.omega2[j] / dense.eigenvalues()[j], 1.0, 1e-8) << j;
 }
+
+namespace {
+// Coulomb blocks in a chain: block i (displacement u_i from its anchor) is held by a stick spring
+// k_t up to the friction bound mu N (a frozen bound, as in FETire/static's solves), then slides
+// with the constant force mu N: f_i = k_t u_i inside |u_i| <= rho = mu N / k_t, mu N sign(u_i)
+// outside. Neighbours are joined by springs k_c, and the last block is pulled by a spring k_p
+// towards U. The potential is sum k_c (u_i - u_{i-1})^2 / 2 + k_p (u_n - U)^2 / 2 + sum h(u_i)
+// with the Huber-like h (k_t u^2 / 2 inside, mu N (|u| - rho / 2) outside): convex and C1, the
+// residual is its gradient, and a sliding block has no stiffness of its own.
+class CoulombChain : public fetire::NonlinearSystem {
+ public:
+  CoulombChain(int n, double kt, double bound, double kc, double kp, double U)
+      : n_(n), kt_(kt), bound_(bound), kc_(kc), kp_(kp), U_(U) {}
+  Eigen::Index size() const override { return n_; }
+  double force_scale() const override { return bound_; }
+  double friction(double u, double* k) const {
+    if (std::abs(kt_ * u) <= bound_) {
+      if (k) *k = kt_;
+      return kt_ * u;
+    }
+    if (k) *k = 0.0;
+    return u > 0.0 ? bound_ : -bound_;
+  }
+  bool evaluate(const Eigen::VectorXd& u, Eigen::VectorXd& r, SparseMatrix* K,
+                std::optional<RankOne>* r1) override {
+    r.setZero(n_);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < n_; ++i) {
+      double k = 0.0;
+      r[i] += friction(u[i], &k);
+      t.emplace_back(i, i, k);
+      if (i) {  // the spring between blocks i-1 and i
+        const double f = kc_ * (u[i] - u[i - 1]);
+        r[i] += f;
+        r[i - 1] -= f;
+        t.emplace_back(i, i, kc_);
+        t.emplace_back(i - 1, i - 1, kc_);
+        t.emplace_back(i, i - 1, -kc_);
+      }
+    }
+    r[n_ - 1] += kp_ * (u[n_ - 1] - U_);
+    t.emplace_back(n_ - 1, n_ - 1, kp_);
+    if (K) {
+      K->resize(n_, n_);
+      K->setFromTriplets(t.begin(), t.end());
+    }
+    if (r1) r1->reset();
+    return true;
+  }
+  // an independent solution: block-wise exact minimization of the convex potential (each block's
+  // 1-D problem k u + h'(u) = c with k its springs, c what its neighbours pull, in closed form),
+  // swept until nothing moves
+  Eigen::VectorXd reference() const {
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(n_);
+    for (int sweep = 0; sweep < 200000; ++sweep) {
+      double change = 0.0;
+      for (int i = 0; i < n_; ++i) {
+        double k = 0.0, c = 0.0;
+        if (i) k += kc_, c += kc_ * u[i - 1];
+        if (i + 1 < n_) k += kc_, c += kc_ * u[i + 1];
+        if (i == n_ - 1) k += kp_, c += kp_ * U_;
+        // stick if the sticking solution lies inside the disc, else slide
+        double v = c / (k + kt_);
+        if (std::abs(kt_ * v) > bound_) v = (c > 0.0 ? c - bound_ : c + bound_) / k;
+        change = std::max(change, std::abs(v - u[i]));
+        u[i] = v;
+      }
+      if (change < 1e-16) break;
+    }
+    return u;
+  }
+
+ private:
+  int n_;
+  double kt_, bound_, kc_, kp_, U_;
+};
+}  // namespace
+
+// The chain starts with every block displaced far into the sliding range (20 rho) while at the
+// solution the blocks near the wall stick: the Newton step from there moves the sliding blocks
+// along their zero-stiffness direction by far too much. Both line searches must reach the same
+// (independent) solution; the step on the potential's slope must do it in fewer iterations
+// than halving on |r| (why it is FETire/static's line search). The 1e-12 m agreement: the
+// Newton tolerance is 1e-9 N relative on forces of k ~ 1e5 N/m.
+TEST(Newton, EnergySlopeLineSearchSettlesCoulombBlocksFasterThanHalving) {
+  const int n = 8;
+  const double kt = 1e6, bound = 50.0, kc = 2e4, kp = 1e4, U = 0.02;
+  CoulombChain chain(n, kt, bound, kc, kp, U);
+  const Eigen::VectorXd ref = chain.reference();
+  int sliding = 0;
+  for (int i = 0; i < n; ++i) sliding += std::abs(kt * ref[i]) > bound;
+  ASSERT_GT(sliding, 0);   // the case mixes sliding and sticking blocks
+  ASSERT_LT(sliding, n);
+  int iterations[2] = {0, 0};
+  for (int pass = 0; pass < 2; ++pass) {
+    Eigen::VectorXd u = Eigen::VectorXd::Constant(n, 20.0 * bound / kt);
+    fetire::SymmetricSolver solver;
+    fetire::NewtonOptions opt;
+    opt.max_iterations = 200;
+    opt.max_line_search_steps = 40;
+    opt.line_search = pass ? fetire::NewtonOptions::LineSearch::kEnergySlope
+                           : fetire::NewtonOptions::LineSearch::kResidualNorm;
+    auto s = fetire::solve_newton(chain, u, opt, solver);
+    ASSERT_TRUE(s.converged()) << "pass " << pass << ": " << s.BriefReport();
+    EXPECT_LT((u - ref).lpNorm<Eigen::Infinity>(), 1e-12) << "pass " << pass;
+    iterations[pass] = static_cast<int>(s.iterations.size());
+  }
+  std::printf("Coulomb chain: %d iterations halving on |r|, %d on the potential's slope\n", iterations[0], iterations[1]);
+  EXPECT_LT(iterations[1], iterations[0]);
+}

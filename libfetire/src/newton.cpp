@@ -22,6 +22,8 @@ std::string NewtonOptions::Validate() const {
   if (!(step_tolerance > 0.0)) return "step_tolerance must be > 0";
   if (max_line_search_steps < 0) return "max_line_search_steps must be >= 0";
   if (!(sufficient_decrease > 0.0 && sufficient_decrease < 0.5)) return "sufficient_decrease must be in (0, 0.5)";
+  if (!(slope_ratio > 0.0 && slope_ratio < 1.0)) return "slope_ratio must be in (0, 1)";
+  if (!(min_slope_step > 0.0 && min_slope_step < 1.0)) return "min_slope_step must be in (0, 1)";
   return "";
 }
 
@@ -31,6 +33,83 @@ std::string NewtonSummary::BriefReport() const {
                 to_string(termination), iterations.size(), final_residual_norm, factorizations, time_s);
   return std::string(buf) + (message.empty() ? "" : " (" + message + ")");
 }
+
+
+namespace {
+
+// Backtracking on |r|^2/2: the Newton direction is a descent direction for it. On success u is
+// the accepted state and alpha its step length.
+bool residual_norm_search(NonlinearSystem& system, const NewtonOptions& options, Eigen::VectorXd& u,
+                          const Eigen::VectorXd& du, const Eigen::VectorXd& r, Eigen::VectorXd& r_trial,
+                          double& alpha) {
+  const double merit0 = 0.5 * r.squaredNorm();
+  alpha = 1.0;
+  for (int ls = 0; ls <= options.max_line_search_steps; ++ls, alpha *= 0.5) {
+    Eigen::VectorXd u_trial = u + alpha * du;
+    if (!system.evaluate(u_trial, r_trial, nullptr, nullptr) || !r_trial.allFinite()) continue;
+    if (0.5 * r_trial.squaredNorm() <= (1.0 - 2.0 * options.sufficient_decrease * alpha) * merit0) {
+      u = std::move(u_trial);
+      return true;
+    }
+  }
+  return false;
+}
+
+// The stationary point of the potential along du from its slope s(a) = du . r(u + a du), with
+// s(0) < 0: the full step when s(1) <= slope_ratio |s(0)|, else Illinois regula falsi on the
+// bracket [a_lo, a_hi] with s(a_lo) < 0 < s(a_hi) (an inadmissible trial shrinks the bracket
+// like a positive slope would, by halving). Ends at a step with |s| <= slope_ratio |s(0)|, or,
+// when the steps run out, at the bracket's lower end if it moved (the potential fell along
+// [0, a_lo], where the slope stayed negative at every sampled point).
+bool energy_slope_search(NonlinearSystem& system, const NewtonOptions& options, Eigen::VectorXd& u,
+                         const Eigen::VectorXd& du, const Eigen::VectorXd& r, Eigen::VectorXd& r_trial,
+                         double& alpha) {
+  const double s0 = du.dot(r);
+  const double accept = options.slope_ratio * std::abs(s0);
+  double a_lo = 0.0, s_lo = s0, a_hi = 1.0, s_hi = 0.0;
+  bool have_hi = false;  // s(a_hi) known (else a_hi is only an admissibility bound)
+  int kept_side = 0;     // Illinois: which end stayed fixed in the last step (-1 lo, +1 hi)
+  alpha = 1.0;
+  Eigen::VectorXd u_lo = u;
+  for (int ls = 0; ls <= options.max_line_search_steps; ++ls) {
+    Eigen::VectorXd u_trial = u + alpha * du;
+    const bool ok = system.evaluate(u_trial, r_trial, nullptr, nullptr) && r_trial.allFinite();
+    if (ok) {
+      const double sa = du.dot(r_trial);
+      if (std::abs(sa) <= accept || (ls == 0 && sa <= 0.0)) {
+        u = std::move(u_trial);
+        return true;
+      }
+      if (sa < 0.0) {
+        a_lo = alpha;
+        s_lo = sa;
+        u_lo = std::move(u_trial);
+        if (kept_side == +1 && have_hi) s_hi *= 0.5;
+        kept_side = +1;
+      } else {
+        a_hi = alpha;
+        s_hi = sa;
+        have_hi = true;
+        if (kept_side == -1) s_lo *= 0.5;
+        kept_side = -1;
+      }
+    } else {
+      a_hi = alpha;
+      have_hi = false;
+    }
+    // next trial: regula falsi where both slopes are known, else halve towards a_lo
+    alpha = have_hi ? a_lo + (a_hi - a_lo) * (-s_lo) / (s_hi - s_lo) : 0.5 * (a_lo + a_hi);
+    if (!(alpha > a_lo && alpha < a_hi)) alpha = 0.5 * (a_lo + a_hi);
+  }
+  if (a_lo > 0.0) {
+    alpha = a_lo;
+    u = std::move(u_lo);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const NewtonOptions& options,
                            SymmetricSolver& solver) {
@@ -64,23 +143,22 @@ NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const Ne
     const Eigen::VectorXd du = -solver.solve(r);
     if (!du.allFinite()) return finish(Termination::kFailure, "the Newton step is not finite");
 
-    // backtracking on |r|^2/2: the Newton direction is a descent direction for it
-    const double merit0 = 0.5 * r.squaredNorm();
-    double alpha = 1.0;
+    double alpha = 0.0;
     bool accepted = false;
-    for (int ls = 0; ls <= options.max_line_search_steps; ++ls, alpha *= 0.5) {
-      Eigen::VectorXd u_trial = u + alpha * du;
-      if (!system.evaluate(u_trial, r_trial, nullptr, nullptr) || !r_trial.allFinite()) continue;
-      if (0.5 * r_trial.squaredNorm() <= (1.0 - 2.0 * options.sufficient_decrease * alpha) * merit0) {
-        u = std::move(u_trial);
-        accepted = true;
-        break;
-      }
+    if (options.line_search == NewtonOptions::LineSearch::kEnergySlope && r.dot(du) < 0.0) {
+      // a slope that changes sign within a tiny step means the potential has a kink or jump
+      // here (a node lifting off keeps its frozen friction bound until the Uzawa update, so its
+      // friction force vanishes abruptly): the residual norm is the better guide then
+      Eigen::VectorXd u_energy = u;
+      accepted = energy_slope_search(system, options, u_energy, du, r, r_trial, alpha) &&
+                 alpha >= options.min_slope_step;
+      if (accepted) u = std::move(u_energy);
     }
+    if (!accepted) accepted = residual_norm_search(system, options, u, du, r, r_trial, alpha);
     if (!accepted) {
       s.iterations.push_back(rec);
       return finish(Termination::kNoConvergence,
-                    "the line search found no decrease of the residual along the Newton direction");
+                    "the line search found no acceptable step along the Newton direction");
     }
     rec.alpha = alpha;
     rec.step_norm = alpha * du.lpNorm<Eigen::Infinity>();

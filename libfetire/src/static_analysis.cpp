@@ -488,6 +488,12 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
   StepStats st;
   const PathState before = state;
   double db = d_prev, fb = f_prev, da = std::min(d_est, d_max), fa = 0.0;
+  // the trial nearest to the target, and the bracket d_lo < d_hi with F_z(d_lo) < F < F_z(d_hi)
+  // once the trials have found one
+  std::optional<PathState> best;
+  double best_error = std::numeric_limits<double>::infinity();
+  double d_lo = -1.0, f_lo = 0.0, d_hi = -1.0, f_hi = 0.0;
+  const double d_resolution = 0.1 * options_.contact.penetration_tolerance_m;
   for (int it = 0;; ++it) {
     PathState trial = before;
     if (it > 0) {
@@ -506,19 +512,39 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
     state = std::move(trial);
     fa = record(state, n, false, st, nullptr).force_n.z();
     if (std::abs(fa - f_target) <= options_.load_tolerance * f_target) break;
+    if (std::abs(fa - f_target) < best_error) {
+      best_error = std::abs(fa - f_target);
+      best = state;
+    }
+    if (fa < f_target && (d_lo < 0.0 || da > d_lo)) d_lo = da, f_lo = fa;
+    if (fa > f_target && (d_hi < 0.0 || da < d_hi)) d_hi = da, f_hi = fa;
+    const bool bracketed = d_lo >= 0.0 && d_hi >= 0.0 && d_lo < d_hi;
+    if (bracketed && d_hi - d_lo <= d_resolution) {
+      // F_z jumps across the target within the deflection's resolution: the nearest trial
+      state = std::move(*best);
+      break;
+    }
     if (da >= d_max * (1.0 - 1e-12) && fa < f_target) {
       too_far(fa);
       return false;
     }
     if (it + 1 >= options_.max_secant_iterations) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "load control did not reach F_z = %.6g N within %d secant iterations (F_z = %.6g N at d = %.5g mm)",
+      char buf[240];
+      std::snprintf(buf, sizeof buf, "load control did not reach F_z = %.6g N within %d secant iterations (F_z = %.6g N at d = %.5g mm",
                     f_target, options_.max_secant_iterations, fa, 1e3 * da);
-      fail(Termination::kNoConvergence, n, "vertical", buf);
+      std::string msg = buf;
+      if (bracketed) {
+        std::snprintf(buf, sizeof buf, "; the target lies between the trials at d = %.6g and %.6g mm, F_z = %.6g and %.6g N",
+                      1e3 * d_lo, 1e3 * d_hi, f_lo, f_hi);
+        msg += buf;
+      }
+      msg += ")";
+      fail(Termination::kNoConvergence, n, "vertical", msg);
       return false;
     }
-    const double d_new = std::clamp(secant(db, fb, da, fa), 0.5 * da, d_max);
+    double d_new = std::clamp(secant(db, fb, da, fa), 0.5 * da, d_max);
+    // inside the bracket: the secant step if it stays there, else bisection
+    if (bracketed && !(d_new > d_lo && d_new < d_hi)) d_new = 0.5 * (d_lo + d_hi);
     db = da;
     fb = fa;
     da = d_new;

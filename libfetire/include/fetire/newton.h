@@ -1,7 +1,7 @@
 #pragma once
 // Newton–Raphson for the static FE equations r(u) = f_int(u) - f_ext(u) = 0 with a sparse
-// symmetric tangent (plus an optional dense rank-one term), a backtracking line search on the
-// merit function |r|^2 / 2, and an Options/Summary pair (STYLE.md). Non-convergence is a
+// symmetric tangent (plus an optional dense rank-one term), a line search (backtracking on the
+// merit function |r|^2 / 2, or on the slope of the potential), and an Options/Summary pair (STYLE.md). Non-convergence is a
 // result, not an exception: the caller decides what to report.
 #include <Eigen/Core>
 
@@ -39,8 +39,29 @@ struct NewtonOptions {
   /// ...and the last step is small: |du|_inf <= step_tolerance [m] (or the residual is 1e-3 of
   /// its tolerance, so a converged state need not move)
   double step_tolerance = 1e-7;
-  int max_line_search_steps = 12;        ///< halvings of the step before giving up
-  double sufficient_decrease = 1e-4;     ///< Armijo constant on |r|^2/2
+  /// How a step length alpha along the Newton direction du is chosen.
+  enum class LineSearch {
+    /// Backtracking (halving) until |r|^2/2 decreases by the Armijo condition.
+    kResidualNorm,
+    /// For systems with a potential Pi (r = dPi/du: conservative loads, frozen friction bounds):
+    /// the step that makes Pi stationary along du, found from the slope s(alpha) = du . r(u +
+    /// alpha du) alone (no Pi needed): alpha = 1 when s(1) <= slope_ratio |s(0)|, else regula
+    /// falsi (Illinois) on the bracket where s changes sign. Unlike the residual norm, Pi stays
+    /// smooth where a contact node slides (its friction energy is Huber-like, C1), so a step
+    /// that overshoots along a sliding node's zero-stiffness direction is cut back to the energy
+    /// minimum instead of being halved many times. Falls back to kResidualNorm where du is not
+    /// a descent direction of Pi (s(0) >= 0: an indefinite tangent) or where the slope changes
+  /// sign within min_slope_step.
+    kEnergySlope
+  };
+  LineSearch line_search = LineSearch::kResidualNorm;
+  int max_line_search_steps = 12;        ///< halvings (or regula falsi steps) before giving up
+  double sufficient_decrease = 1e-4;     ///< Armijo constant on |r|^2/2 (kResidualNorm)
+  /// kEnergySlope accepts alpha when |s(alpha)| <= slope_ratio |s(0)| (or s(1) <= 0) [-], in (0, 1)
+  double slope_ratio = 0.5;
+  /// kEnergySlope hands over to kResidualNorm for an iteration whose slope search ends below
+  /// this step length [-] (a kink or jump of the potential along du), in (0, 1)
+  double min_slope_step = 1e-3;
   /// Empty when valid; else names the field and the bound it violates.
   std::string Validate() const;
 };

@@ -70,7 +70,12 @@ struct StaticOptions {
   std::optional<double> load_n;
   /// Deflection steps from first contact to the final deflection [-], >= 1.
   int steps = 10;
-  /// Relative tolerance of load control: |F_z - F| <= load_tolerance F [-], in (0, 1).
+  /// Relative tolerance of load control: |F_z - F| <= load_tolerance F [-], in (0, 1). With
+  /// friction the equilibrium at a given deflection is not unique (which nodes stick depends on
+  /// the path of the solves), and F_z(d) can jump by a few newtons within a fraction of a
+  /// micrometre; once F_z - F changes sign over a deflection interval narrower than a tenth
+  /// of the contact's penetration tolerance (the resolution of the deflection itself), the
+  /// trial nearest to F is taken instead.
   double load_tolerance = 1e-4;
   int max_secant_iterations = 12;  ///< of load control's last step, >= 1
   /// Camber gamma [rad], |gamma| <= 30 deg (camber cases only; 0 otherwise).
@@ -94,9 +99,14 @@ struct StaticOptions {
   /// the footprint the friction law is non-smooth, and Newton's residual stalls there at about
   /// 1e-7 relative, far below anything the outputs resolve (the hub/road balance is checked to
   /// 1e-6).
+  /// The line search is on the slope of the potential (NewtonOptions::LineSearch::kEnergySlope):
+  /// with the friction bounds frozen during a solve the static problem has one (strain energy,
+  /// gas, penalty contact, Huber-like friction), and a sliding node's zero stiffness along its
+  /// slip makes full Newton steps overshoot it where the residual norm is a poor guide.
   NewtonOptions newton = [] {
     NewtonOptions n;
     n.relative_residual_tolerance = 1e-7;
+    n.line_search = NewtonOptions::LineSearch::kEnergySlope;
     return n;
   }();
   InflationOptions inflation;  ///< pressure_pa must be set; its temperature is the gas temperature
