@@ -16,6 +16,7 @@
 #include "fetire/inflation.h"
 #include "fetire/mesh.h"
 #include "fetire/modal_analysis.h"
+#include "fetire/sparse_solver.h"
 #include "fetire/tire_design.h"
 
 namespace {
@@ -183,5 +184,110 @@ TEST(FeModal, ModalDampingRatioEqualsTheEnergyDissipatedPerCycle) {
     EXPECT_NEAR(mode.damping_ratio, zeta, 1e-10 * zeta) << "mode " << mode.index;
     EXPECT_GT(zeta, 0.01);
     EXPECT_LT(zeta, 0.15);
+  }
+}
+
+// A free decay in the time domain against the modal damping ratio. The linearized tire at the
+// inflated state, M q'' + C q' + K q = 0 with the lumped M, the tangent K (stress and pressure
+// stiffness, the adiabatic gas term as a rank-one part) and, for mode r, the damping matrix
+// C = K_loss / w_r (every element's structural damping, equivalent viscous at that frequency),
+// is integrated by Newmark's average-acceleration rule from q(0) = phi_r at rest. The modal
+// amplitude a(t) = phi_r^T M q(t) of a single damped mode is e^(-zeta w t)(cos w_d t + ...),
+// whose maxima lie exactly at w_d t = 2 pi k with ratio exp(-2 pi zeta / sqrt(1 - zeta^2)), so
+// the logarithmic decrement over the first N periods gives zeta. It must match the modal strain
+// energy ratio of modal_analysis within the 5 %. What can separate them: the damping is
+// not proportional (phi_s^T C phi_r != 0 couples other modes in, a second-order effect away from
+// other frequencies), the rule's period and damping error O((w h)^2) = 1e-3 at 200 steps per
+// period, and the peak interpolation (a parabola through three samples, O(h^3)). The error
+// found is printed; it is far inside 5 %. Three modes of the 36 x 13 mesh (2.5k DOF), 6 periods
+// of 200 steps each, one factorization per mode: about a second.
+TEST(FeModal, FreeDecayInTheTimeDomainReproducesTheModalDampingRatio) {
+  const TireDesign& d = design_205();
+  MeshSettings ms = d.mesh;
+  ms.n_circ = 36;
+  ms.n_mer = 13;
+  const TireMesh mesh = fetire::build_mesh(d, ms);
+  const FeModel model(d, mesh);
+  const InflatedState state = inflated(model, d.operating.pressure_pa);
+  fetire::ModalAnalysisOptions o;
+  o.modes = 6;
+  const auto r = fetire::modal_analysis(model, state, o);
+  ASSERT_TRUE(r.converged()) << r.message;
+  ASSERT_GE(r.modes.size(), 3u);
+
+  const VectorXd x = model.positions(state.u);
+  fetire::InternalEvaluation ev;
+  model.evaluate_internal(x, true, ev);
+  VectorXd dv;
+  Triplets hv;
+  const double v = model.cavity_volume(x, &dv, &hv);
+  for (const auto& t : hv) ev.tangent.emplace_back(t.row(), t.col(), -state.pressure_pa * t.value());
+  const int n = model.dof();
+  fetire::SparseMatrix k_t(n, n);
+  k_t.setFromTriplets(ev.tangent.begin(), ev.tangent.end());
+  const double c_gas =
+      state.gas.stiffness_coefficient_pa_m3(v, state.gas.reference_temperature_k, fetire::GasProcess::kAdiabatic);
+  Triplets lt;
+  model.loss_stiffness(x, lt);
+  fetire::SparseMatrix k_loss(n, n);
+  k_loss.setFromTriplets(lt.begin(), lt.end());
+  const VectorXd& m = model.lumped_mass();
+  fetire::SparseMatrix mass(n, n);
+  {
+    Triplets mt;
+    for (int i = 0; i < n; ++i) mt.emplace_back(i, i, m[i]);
+    mass.setFromTriplets(mt.begin(), mt.end());
+  }
+  auto stiffness_times = [&](const VectorXd& q) -> VectorXd {
+    return k_t.selfadjointView<Eigen::Lower>() * q + c_gas * dv.dot(q) * dv;
+  };
+
+  for (int k = 0; k < 3; ++k) {
+    const fetire::TireMode& mode = r.modes[static_cast<size_t>(k)];
+    const VectorXd& phi = mode.shape;
+    const double omega = 2 * kPi * mode.frequency_hz;
+    const fetire::SparseMatrix c = k_loss / omega;
+    auto damping_times = [&](const VectorXd& q) -> VectorXd { return c.selfadjointView<Eigen::Lower>() * q; };
+    // Newmark, gamma = 1/2, beta = 1/4: K_eff q_{n+1} = M (a0 q + a2 v + a3 a) + C (a1 q + a4 v + a5 a)
+    const int per_period = 200, periods = 6;
+    const double h = 2 * kPi / omega / per_period;
+    const double beta = 0.25, gamma = 0.5;
+    const double a0 = 1 / (beta * h * h), a1 = gamma / (beta * h), a2 = 1 / (beta * h), a3 = 1 / (2 * beta) - 1,
+                 a4 = gamma / beta - 1, a5 = h * (gamma / (2 * beta) - 1);
+    const fetire::SparseMatrix k_eff = k_t + a1 * c + a0 * mass;
+    fetire::SymmetricSolver solver;
+    ASSERT_TRUE(solver.factorize(k_eff, fetire::RankOne{c_gas, dv})) << solver.message();
+    VectorXd q = phi, vel = VectorXd::Zero(n);
+    VectorXd acc = -(stiffness_times(q) + damping_times(vel)).cwiseQuotient(m);
+    std::vector<double> amp{phi.dot(m.cwiseProduct(q))};
+    for (int step = 0; step < per_period * periods + 8; ++step) {  // peak() looks 6 samples past the last period
+      const VectorXd rhs = m.cwiseProduct(a0 * q + a2 * vel + a3 * acc) + damping_times(a1 * q + a4 * vel + a5 * acc);
+      const VectorXd q1 = solver.solve(rhs);
+      const VectorXd acc1 = a0 * (q1 - q) - a2 * vel - a3 * acc;
+      vel += h * ((1 - gamma) * acc + gamma * acc1);
+      q = q1;
+      acc = acc1;
+      amp.push_back(phi.dot(m.cwiseProduct(q)));
+    }
+    // the maximum near sample per_period * j, refined by a parabola through its neighbours
+    auto peak = [&](int j) {
+      int i = j * per_period;
+      if (i > 0) {
+        for (int t = i - 5; t <= i + 5; ++t)
+          if (amp[static_cast<size_t>(t)] > amp[static_cast<size_t>(i)]) i = t;
+      }
+      if (i == 0) return amp[0];
+      const double ym = amp[static_cast<size_t>(i - 1)], y0 = amp[static_cast<size_t>(i)],
+                   yp = amp[static_cast<size_t>(i + 1)];
+      const double den = ym - 2 * y0 + yp;
+      return den < 0.0 ? y0 - 0.125 * (yp - ym) * (yp - ym) / den : y0;
+    };
+    const double delta = std::log(peak(0) / peak(periods)) / periods;
+    const double zeta = delta / std::sqrt(4 * kPi * kPi + delta * delta);
+    std::printf("mode %d %-26s %7.2f Hz: free decay zeta %.5f, modal analysis %.5f (%+.3f %%)\n", mode.index,
+                mode.name.c_str(), mode.frequency_hz, zeta, mode.damping_ratio,
+                100 * (zeta / mode.damping_ratio - 1));
+    EXPECT_NEAR(zeta, mode.damping_ratio, 0.05 * mode.damping_ratio) << "mode " << mode.index;
+    EXPECT_GT(zeta, 0.005);  // a decay, not a numerical artefact
   }
 }
