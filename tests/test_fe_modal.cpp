@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -59,6 +60,49 @@ double quadratic_form(const fetire::SparseMatrix& lower, const VectorXd& phi) {
   return phi.dot(lower.selfadjointView<Eigen::Lower>() * phi);
 }
 
+
+// The default design on a 36 x 13 mesh (2.5k DOF), inflated to its nominal pressure, its lowest
+// `modes` eigenpairs, and the linearization they come from, assembled here from the triplet
+// outputs: K_T (lower triangle: evaluate_internal and the cavity Hessian with -p_g) with the
+// adiabatic gas term c (dV . q) dV as its rank-one part, and K_loss.
+struct CoarseLinearization {
+  std::unique_ptr<FeModel> model;
+  InflatedState state;
+  fetire::ModalAnalysisResult modal;
+  fetire::SparseMatrix k_t, k_loss;
+  VectorXd dv;
+  double c_gas = 0.0;
+};
+
+CoarseLinearization coarse_linearization(int modes) {
+  const TireDesign& d = design_205();
+  MeshSettings ms = d.mesh;
+  ms.n_circ = 36;
+  ms.n_mer = 13;
+  CoarseLinearization c;
+  c.model = std::make_unique<FeModel>(d, fetire::build_mesh(d, ms));
+  const FeModel& model = *c.model;
+  c.state = inflated(model, d.operating.pressure_pa);
+  fetire::ModalAnalysisOptions o;
+  o.modes = modes;
+  c.modal = fetire::modal_analysis(model, c.state, o);
+
+  const VectorXd x = model.positions(c.state.u);
+  fetire::InternalEvaluation ev;
+  model.evaluate_internal(x, true, ev);
+  Triplets hv;
+  const double v = model.cavity_volume(x, &c.dv, &hv);
+  for (const auto& t : hv) ev.tangent.emplace_back(t.row(), t.col(), -c.state.pressure_pa * t.value());
+  c.k_t.resize(model.dof(), model.dof());
+  c.k_t.setFromTriplets(ev.tangent.begin(), ev.tangent.end());
+  c.c_gas = c.state.gas.stiffness_coefficient_pa_m3(v, c.state.gas.reference_temperature_k,
+                                                    fetire::GasProcess::kAdiabatic);
+  Triplets lt;
+  model.loss_stiffness(x, lt);
+  c.k_loss.resize(model.dof(), model.dof());
+  c.k_loss.setFromTriplets(lt.begin(), lt.end());
+  return c;
+}
 }  // namespace
 
 // The default design (205/55 R16) at its nominal pressure, unloaded on a fixed rim, 30
@@ -132,33 +176,13 @@ TEST(FeModal, DefaultDesignRigidBeltModesLieInTheMeasuredBands) {
 // then agree to round-off of sums of ~1e5 terms of mixed sign (1e-10 relative asserted). On a
 // 36 x 13 mesh (2.5k DOF), the first 10 eigenpairs: fast.
 TEST(FeModal, ModalDampingRatioEqualsTheEnergyDissipatedPerCycle) {
-  const TireDesign& d = design_205();
-  MeshSettings ms = d.mesh;
-  ms.n_circ = 36;
-  ms.n_mer = 13;
-  const TireMesh mesh = fetire::build_mesh(d, ms);
-  const FeModel model(d, mesh);
-  const InflatedState state = inflated(model, d.operating.pressure_pa);
-  fetire::ModalAnalysisOptions o;
-  o.modes = 10;
-  const auto r = fetire::modal_analysis(model, state, o);
+  const CoarseLinearization lin = coarse_linearization(10);
+  const auto& r = lin.modal;
   ASSERT_TRUE(r.converged()) << r.message;
-
-  const VectorXd x = model.positions(state.u);
-  fetire::InternalEvaluation ev;
-  model.evaluate_internal(x, true, ev);
-  VectorXd dv;
-  Triplets hv;
-  const double v = model.cavity_volume(x, &dv, &hv);
-  for (const auto& t : hv) ev.tangent.emplace_back(t.row(), t.col(), -state.pressure_pa * t.value());
-  fetire::SparseMatrix k_t(model.dof(), model.dof());
-  k_t.setFromTriplets(ev.tangent.begin(), ev.tangent.end());
-  const double c_gas =
-      state.gas.stiffness_coefficient_pa_m3(v, state.gas.reference_temperature_k, fetire::GasProcess::kAdiabatic);
-  Triplets lt;
-  model.loss_stiffness(x, lt);
-  fetire::SparseMatrix k_loss(model.dof(), model.dof());
-  k_loss.setFromTriplets(lt.begin(), lt.end());
+  const fetire::SparseMatrix& k_t = lin.k_t;
+  const fetire::SparseMatrix& k_loss = lin.k_loss;
+  const VectorXd& dv = lin.dv;
+  const double c_gas = lin.c_gas;
 
   ASSERT_GE(r.modes.size(), 4u);
   for (const auto& mode : r.modes) {
@@ -202,35 +226,16 @@ TEST(FeModal, ModalDampingRatioEqualsTheEnergyDissipatedPerCycle) {
 // found is printed; it is far inside 5 %. Three modes of the 36 x 13 mesh (2.5k DOF), 6 periods
 // of 200 steps each, one factorization per mode: about a second.
 TEST(FeModal, FreeDecayInTheTimeDomainReproducesTheModalDampingRatio) {
-  const TireDesign& d = design_205();
-  MeshSettings ms = d.mesh;
-  ms.n_circ = 36;
-  ms.n_mer = 13;
-  const TireMesh mesh = fetire::build_mesh(d, ms);
-  const FeModel model(d, mesh);
-  const InflatedState state = inflated(model, d.operating.pressure_pa);
-  fetire::ModalAnalysisOptions o;
-  o.modes = 6;
-  const auto r = fetire::modal_analysis(model, state, o);
+  const CoarseLinearization lin = coarse_linearization(6);
+  const auto& r = lin.modal;
   ASSERT_TRUE(r.converged()) << r.message;
   ASSERT_GE(r.modes.size(), 3u);
-
-  const VectorXd x = model.positions(state.u);
-  fetire::InternalEvaluation ev;
-  model.evaluate_internal(x, true, ev);
-  VectorXd dv;
-  Triplets hv;
-  const double v = model.cavity_volume(x, &dv, &hv);
-  for (const auto& t : hv) ev.tangent.emplace_back(t.row(), t.col(), -state.pressure_pa * t.value());
+  const FeModel& model = *lin.model;
   const int n = model.dof();
-  fetire::SparseMatrix k_t(n, n);
-  k_t.setFromTriplets(ev.tangent.begin(), ev.tangent.end());
-  const double c_gas =
-      state.gas.stiffness_coefficient_pa_m3(v, state.gas.reference_temperature_k, fetire::GasProcess::kAdiabatic);
-  Triplets lt;
-  model.loss_stiffness(x, lt);
-  fetire::SparseMatrix k_loss(n, n);
-  k_loss.setFromTriplets(lt.begin(), lt.end());
+  const fetire::SparseMatrix& k_t = lin.k_t;
+  const fetire::SparseMatrix& k_loss = lin.k_loss;
+  const VectorXd& dv = lin.dv;
+  const double c_gas = lin.c_gas;
   const VectorXd& m = model.lumped_mass();
   fetire::SparseMatrix mass(n, n);
   {
