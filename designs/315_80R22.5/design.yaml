@@ -73,6 +73,7 @@ operating:
   load: "31381 N"                # derived: 80 % of the LI 156 capacity 4000 kg = 3200 kg x 9.81 m/s^2
 
 mesh:
-  n_circ: 72                     # nodes around: 5 deg spacing
-  n_mer: 25                      # nodes bead to bead: 72 x 25 = 1800 shell nodes
+  n_circ: 144                    # nodes around: 2.5 deg, 23.6 mm at the tread (the passenger designs' 72 give 27.6 mm);
+                                 # with 72 the 20 mm calc cleat falls between the tread nodes (12 mm from the nearest)
+  n_mer: 25                      # nodes bead to bead: 144 x 25 = 3600 shell nodes
   tread_nodes_per_quad: 4        # the seed's default (Fig. 18)
