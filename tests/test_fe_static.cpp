@@ -524,3 +524,35 @@ TEST(FeStatic, UzawaUpdatesEnforceThePenetrationTolerance) {
 }
 
 }  // namespace
+
+namespace {
+
+// Circumferential refinement near the contact patch (mesh.grading: spacing 3 times finer at the
+// contact point than at the top, over +-30 deg) must converge, and must pay: F_z at 15 mm on
+// graded meshes of 36, 72 and 144 nodes around (13 rows, 3 steps). The differences must shrink
+// by more than half per halving of the spacing, i.e. better than first order: the shell and the
+// tread coupling are second order in the element size, and the footprint's edge cutting through
+// the elements costs about half an order (measured 2026-12-17: ratio 2.75, order 1.46, the same
+// on uniform meshes: 48 -> 96 -> 192 nodes, order 1.6). And at equal node count the graded mesh
+// must lie nearer the fine uniform mesh (144) than the uniform one does (measured: 72 nodes,
+// 72 N against 134 N, on F_z near 4.8 kN).
+TEST(FeStatic, CircumferentialRefinementNearThePatchConverges) {
+  auto fz = [&](int n_circ, double grading) {
+    const TireSetup& s = setup(kDefaultDesign, n_circ, 13, 0.0, grading);
+    const CaseRun run = run_case(s, deflection_case(StaticCase::kFlat, 0.015, 3));
+    EXPECT_TRUE(run.summary.converged()) << n_circ << " nodes, grading " << grading << ": "
+                                         << run.summary.BriefReport();
+    return run.summary.steps.empty() ? 0.0 : run.summary.steps.back().force_n.z();
+  };
+  const double g36 = fz(36, 3.0), g72 = fz(72, 3.0), g144 = fz(144, 3.0);
+  const double u72 = fz(72, 1.0), u144 = fz(144, 1.0);
+  std::printf("[ figures  ] F_z at 15 mm, 13 rows: graded 36 / 72 / 144 nodes %.1f / %.1f / %.1f N, "
+              "uniform 72 / 144 %.1f / %.1f N\n",
+              g36, g72, g144, u72, u144);
+  const double d1 = g36 - g72, d2 = g72 - g144;
+  EXPECT_GT(d1 * d2, 0.0);  // monotone
+  EXPECT_LT(std::abs(d2), 0.5 * std::abs(d1));
+  EXPECT_LT(std::abs(g72 - u144), std::abs(u72 - u144));
+}
+
+}  // namespace
