@@ -181,6 +181,16 @@ TEST(CalcTireData, MapsEveryCaseOntoTheSchemaAndPassesTheStrictChecks) {
   EXPECT_EQ(prof.y.size(), 2 * design.tread.depth.y_m.size() - 1);
   EXPECT_DOUBLE_EQ(prof.y.front(), -prof.y.back());
   EXPECT_DOUBLE_EQ(t.mass.total, 8.5);
+  // FTire's contact lines meet the longitudinal cleat (20 mm) on its top: an even count with a
+  // spacing of at most half its width (162 mm tread: 18 lines, 9 mm), so that the central pair
+  // lies at least a quarter width inside the cleat's edges
+  const int lines = t.discretization.contact_lines;
+  const double spacing = design.tread.width_m / lines;
+  EXPECT_EQ(lines % 2, 0);
+  EXPECT_LE(spacing, 0.5 * o.cleat.cleat.width + 1e-12);
+  EXPECT_LE(0.5 * spacing, 0.25 * o.cleat.cleat.width + 1e-12);
+  EXPECT_GE(lines, ftire::Discretization{}.contact_lines);
+  EXPECT_LE(lines - 2, 2.0 * design.tread.width_m / o.cleat.cleat.width);  // no more than needed
   // r_e = R_free - d_nom / 3
   EXPECT_NEAR(t.geometry.rolling_circumference, 2.0 * std::numbers::pi * (0.316 - f.nominal_deflection_m / 3.0),
               1e-12);

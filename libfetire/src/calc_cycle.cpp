@@ -440,6 +440,23 @@ ftire::TireData calc_tire_data(const TireDesign& design, const CalcCycleSummary&
     t.static_data.push_back(s);
   }
 
+  // FTire's contact lines across the tread (y_k = -w/2 + (k + 1/2) w / n) must meet the
+  // longitudinal cleat on its top, away from its edges, where the road's tangent plane is the
+  // edge's slope: with 10 lines on a 185 mm tread the two central ones sat 0.75 mm inside a
+  // 20 mm cleat's edges and FTire's cleat force came out 53-65 % low. An even count with the
+  // spacing at most half the cleat width puts the central pair within a quarter width of the
+  // centre line; never fewer than the default
+  for (const auto& inflation : summary.inflations) {
+    const CalcCaseResult* c = summary.find("cleat-longitudinal", inflation.pressure_pa);
+    if (!c || !c->static_options.cleat) continue;
+    const double w_cleat = c->static_options.cleat->cleat.width;
+    if (!(w_cleat > 0.0)) continue;
+    int lines = static_cast<int>(std::ceil(2.0 * design.tread.width_m / w_cleat - 1e-9));
+    lines += lines % 2;
+    t.discretization.contact_lines =
+        std::min(std::max(lines, t.discretization.contact_lines), 100);  // the schema allows 1..100
+  }
+
   // rolling circumference: 2 pi r_e with the effective rolling radius of a radial tire
   // r_e = R_free - d_nom / 3 (R_free: inflated free radius, d_nom: deflection at F_nom),
   // within the schema's (pi rim diameter, pi overall diameter]
