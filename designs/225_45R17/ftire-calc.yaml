@@ -231,7 +231,7 @@ operating:
   ambient_temperature: 293.15  # K
 discretization:
   belt_segments: 100
-  contact_lines: 10
+  contact_lines: 20
   contact_spacing: 0.002  # m
   contact_placement: parallel
   random_seed: 1
@@ -247,3 +247,73 @@ provenance:
       sha256: "b43e66f364c4193d354e80be4ff9d1d4cd7876c3a1bb131e872802abe7ef0039"
   assumed: ["geometry.rolling_circumference", "mass.belt_fraction", "friction.adhesion", "friction.sliding", "static[0].rolling", "static[1].rolling"]
   notes: "Computed by the FTire/calc cycle from the FE tire (FETire) of the design: mesh 72 x 25, 13608 DOF, at 2.6 bar and 2.1 bar. Computed: mass.total (FE mesh), modal (FETire/modal, named modes, modal strain energy damping), static flat, cleat_transversal, cleat_longitudinal, camber_flat, camber_cleat (FETire/static, load control), lateral/longitudinal/torsional stiffness (secant over the tangential travel at the nominal load, mu = 3), footprint (node extents at the nominal load). From the design: geometry, rim, tread, operating. Assumed (not computed): rolling_circumference = 2 pi (R_free - d_nom / 3); belt profile flat; belt_fraction 0.7; friction tables (mu 1.0 as the FE vertical cases); rolling curves = the static flat curve x 1.00 at 10 km/h and x 1.05 at 100 km/h."
+---
+# Preprocessed internal data, written by preprocessing: current while
+# basic_data_sha256 is the SHA-256 of the first document's bytes and the preprocessing
+# version matches. Values are SI; their meaning is documented by the model.
+preprocessed:
+  basic_data_sha256: "fcc1ec136cab4e4fbbe7834c50fe19767914127d7ca5770ba4f250564c47f86c"
+  preprocessing_version: "1"
+  hand_parameterized: false
+  internal:
+    belt_radius_m: 0.30569999999999997
+    belt_width_m: 0.1739
+    belt_pressure_width_m: 0.11028718163198362
+    belt_pressure_width_pressure_sensitivity: -0.8572711906660665
+    belt_mass_kg: 6.688309049726468
+    belt_reference_pressure_pa: 260000.0
+    belt_radial_stiffness_n_m2: 138940.8475623899
+    belt_radial_stiffness_quadratic_n_m3: 23125043.243803438
+    belt_radial_stiffness_cubic_n_m4: 0.0
+    belt_radial_damping_n_s_m2: 124.76339443826092
+    belt_radial_maxwell_stiffness_n_m2: 6947.042378119496
+    belt_radial_maxwell_damping_n_s_m2: 13.894084756238993
+    belt_radial_friction_stiffness_n_m2: 1158382.3679941946
+    belt_radial_friction_force_n_m: 1158.3823679941947
+    belt_radial_pressure_sensitivity: 5.155629158279788
+    belt_radial_damping_pressure_sensitivity: -0.18395443487774257
+    belt_radial_friction_stiffness_pressure_sensitivity: -0.04295941506894475
+    belt_radial_stiffness_quadratic_pressure_sensitivity: -0.07920932448614862
+    belt_radial_friction_force_pressure_sensitivity: -0.04295941506894359
+    belt_tangential_stiffness_n_m2: 364034.8471016608
+    belt_tangential_stiffness_quadratic_n_m3: 0.0
+    belt_tangential_stiffness_cubic_n_m4: 0.0
+    belt_tangential_damping_n_s_m2: 81.31302102398016
+    belt_tangential_maxwell_stiffness_n_m2: 0.0
+    belt_tangential_maxwell_damping_n_s_m2: 0.0
+    belt_tangential_friction_stiffness_n_m2: 0.0
+    belt_tangential_friction_force_n_m: 0.0
+    belt_tangential_pressure_sensitivity: 0.4458141411230744
+    belt_tangential_damping_pressure_sensitivity: -0.17900375325439138
+    belt_tangential_friction_stiffness_pressure_sensitivity: 0.4458141411230744
+    belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.4458141411230744
+    belt_tangential_friction_force_pressure_sensitivity: 0.0
+    belt_lateral_stiffness_n_m2: 280913.92737525405
+    belt_lateral_stiffness_quadratic_n_m3: 0.0
+    belt_lateral_stiffness_cubic_n_m4: 0.0
+    belt_lateral_damping_n_s_m2: 62.24774216016931
+    belt_lateral_maxwell_stiffness_n_m2: 0.0
+    belt_lateral_maxwell_damping_n_s_m2: 0.0
+    belt_lateral_friction_stiffness_n_m2: 0.0
+    belt_lateral_friction_force_n_m: 0.0
+    belt_lateral_pressure_sensitivity: 0.5672121845116542
+    belt_lateral_damping_pressure_sensitivity: 0.11706326549733512
+    belt_lateral_friction_stiffness_pressure_sensitivity: 0.5672121845116542
+    belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.5672121845116542
+    belt_lateral_friction_force_pressure_sensitivity: 0.0
+    belt_torsion_to_rim_stiffness_n_rad: 0.0
+    belt_torsion_to_rim_damping_n_s_rad: 1.5886761250204542
+    belt_torsion_to_rim_pressure_sensitivity: 0.0
+    belt_torsion_to_rim_damping_pressure_sensitivity: -0.6486757052583106
+    belt_bending_to_rim_stiffness_n_rad: 1002.2225437390747
+    belt_bending_to_rim_damping_n_s_rad: 0.0
+    belt_bending_to_rim_pressure_sensitivity: 1.429195539329119
+    belt_bending_to_rim_damping_pressure_sensitivity: 0.0
+    belt_extension_stiffness_n: 3478000.0
+    belt_extension_pressure_sensitivity: 0.0
+    belt_in_plane_bending_stiffness_n_m2: 165.60263123998953
+    belt_in_plane_bending_pressure_sensitivity: 1.1192338571335652
+    belt_out_of_plane_bending_stiffness_n_m2: 1246.5650770962964
+    belt_out_of_plane_bending_pressure_sensitivity: -0.0
+    belt_torsion_stiffness_n_m2: 127.67522261881595
+    belt_torsion_pressure_sensitivity: -2.178290656322552

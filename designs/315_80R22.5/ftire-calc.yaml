@@ -231,7 +231,7 @@ operating:
   ambient_temperature: 293.15  # K
 discretization:
   belt_segments: 100
-  contact_lines: 10
+  contact_lines: 26
   contact_spacing: 0.002  # m
   contact_placement: parallel
   random_seed: 1
