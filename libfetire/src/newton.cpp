@@ -34,23 +34,18 @@ std::string NewtonSummary::BriefReport() const {
   return std::string(buf) + (message.empty() ? "" : " (" + message + ")");
 }
 
-
 namespace {
 
-// Backtracking on |r|^2/2: the Newton direction is a descent direction for it. On success u is
-// the accepted state and alpha its step length.
-bool residual_norm_search(NonlinearSystem& system, const NewtonOptions& options, Eigen::VectorXd& u,
+// Backtracking on |r|^2/2: the Newton direction is a descent direction for it. On success
+// alpha is the accepted step length along du from u.
+bool residual_norm_search(NonlinearSystem& system, const NewtonOptions& options, const Eigen::VectorXd& u,
                           const Eigen::VectorXd& du, const Eigen::VectorXd& r, Eigen::VectorXd& r_trial,
                           double& alpha) {
   const double merit0 = 0.5 * r.squaredNorm();
   alpha = 1.0;
   for (int ls = 0; ls <= options.max_line_search_steps; ++ls, alpha *= 0.5) {
-    Eigen::VectorXd u_trial = u + alpha * du;
-    if (!system.evaluate(u_trial, r_trial, nullptr, nullptr) || !r_trial.allFinite()) continue;
-    if (0.5 * r_trial.squaredNorm() <= (1.0 - 2.0 * options.sufficient_decrease * alpha) * merit0) {
-      u = std::move(u_trial);
-      return true;
-    }
+    if (!system.evaluate(u + alpha * du, r_trial, nullptr, nullptr) || !r_trial.allFinite()) continue;
+    if (0.5 * r_trial.squaredNorm() <= (1.0 - 2.0 * options.sufficient_decrease * alpha) * merit0) return true;
   }
   return false;
 }
@@ -61,7 +56,7 @@ bool residual_norm_search(NonlinearSystem& system, const NewtonOptions& options,
 // like a positive slope would, by halving). Ends at a step with |s| <= slope_ratio |s(0)|, or,
 // when the steps run out, at the bracket's lower end if it moved (the potential fell along
 // [0, a_lo], where the slope stayed negative at every sampled point).
-bool energy_slope_search(NonlinearSystem& system, const NewtonOptions& options, Eigen::VectorXd& u,
+bool energy_slope_search(NonlinearSystem& system, const NewtonOptions& options, const Eigen::VectorXd& u,
                          const Eigen::VectorXd& du, const Eigen::VectorXd& r, Eigen::VectorXd& r_trial,
                          double& alpha) {
   const double s0 = du.dot(r);
@@ -70,20 +65,14 @@ bool energy_slope_search(NonlinearSystem& system, const NewtonOptions& options, 
   bool have_hi = false;  // s(a_hi) known (else a_hi is only an admissibility bound)
   int kept_side = 0;     // Illinois: which end stayed fixed in the last step (-1 lo, +1 hi)
   alpha = 1.0;
-  Eigen::VectorXd u_lo = u;
   for (int ls = 0; ls <= options.max_line_search_steps; ++ls) {
-    Eigen::VectorXd u_trial = u + alpha * du;
-    const bool ok = system.evaluate(u_trial, r_trial, nullptr, nullptr) && r_trial.allFinite();
+    const bool ok = system.evaluate(u + alpha * du, r_trial, nullptr, nullptr) && r_trial.allFinite();
     if (ok) {
       const double sa = du.dot(r_trial);
-      if (std::abs(sa) <= accept || (ls == 0 && sa <= 0.0)) {
-        u = std::move(u_trial);
-        return true;
-      }
+      if (std::abs(sa) <= accept || (ls == 0 && sa <= 0.0)) return true;
       if (sa < 0.0) {
         a_lo = alpha;
         s_lo = sa;
-        u_lo = std::move(u_trial);
         if (kept_side == +1 && have_hi) s_hi *= 0.5;
         kept_side = +1;
       } else {
@@ -101,12 +90,8 @@ bool energy_slope_search(NonlinearSystem& system, const NewtonOptions& options, 
     alpha = have_hi ? a_lo + (a_hi - a_lo) * (-s_lo) / (s_hi - s_lo) : 0.5 * (a_lo + a_hi);
     if (!(alpha > a_lo && alpha < a_hi)) alpha = 0.5 * (a_lo + a_hi);
   }
-  if (a_lo > 0.0) {
-    alpha = a_lo;
-    u = std::move(u_lo);
-    return true;
-  }
-  return false;
+  alpha = a_lo;
+  return a_lo > 0.0;
 }
 
 }  // namespace
@@ -149,10 +134,7 @@ NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const Ne
       // a slope that changes sign within a tiny step means the potential has a kink or jump
       // here (a node lifting off keeps its frozen friction bound until the Uzawa update, so its
       // friction force vanishes abruptly): the residual norm is the better guide then
-      Eigen::VectorXd u_energy = u;
-      accepted = energy_slope_search(system, options, u_energy, du, r, r_trial, alpha) &&
-                 alpha >= options.min_slope_step;
-      if (accepted) u = std::move(u_energy);
+      accepted = energy_slope_search(system, options, u, du, r, r_trial, alpha) && alpha >= options.min_slope_step;
     }
     if (!accepted) accepted = residual_norm_search(system, options, u, du, r, r_trial, alpha);
     if (!accepted) {
@@ -160,6 +142,7 @@ NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const Ne
       return finish(Termination::kNoConvergence,
                     "the line search found no acceptable step along the Newton direction");
     }
+    u += alpha * du;
     rec.alpha = alpha;
     rec.step_norm = alpha * du.lpNorm<Eigen::Infinity>();
     s.iterations.push_back(rec);
