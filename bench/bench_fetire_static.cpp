@@ -29,14 +29,18 @@ void BM_StaticFlat10Steps(benchmark::State& st) {
   o.deflection_m = 0.020;
   o.steps = 10;
   o.inflation.pressure_pa = design.operating.pressure_pa;
-  int iterations = 0;
+  int iterations = 0, factorizations = 0, cg = 0;
   for (auto _ : st) {
     const fetire::StaticSummary s = fetire::static_analysis(design, model, o);
     if (!s.converged()) throw std::runtime_error("benchmark: " + s.BriefReport());
     iterations = s.newton_iterations + s.inflation.newton_iterations;
+    factorizations = s.factorizations + s.inflation.factorizations;
+    cg = s.cg_iterations;
     benchmark::DoNotOptimize(s.steps.back().force_n);
   }
   st.counters["newton_iterations"] = iterations;
+  st.counters["factorizations"] = factorizations;
+  st.counters["cg_iterations"] = cg;
   st.counters["dof"] = model.dof();
 }
 BENCHMARK(BM_StaticFlat10Steps)->Unit(benchmark::kMillisecond)->Iterations(1);

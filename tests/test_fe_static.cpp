@@ -556,3 +556,38 @@ TEST(FeStatic, CircumferentialRefinementNearThePatchConverges) {
 }
 
 }  // namespace
+
+// NewtonOptions::reuse_factorization (the static solver's default) changes how each Newton step
+// is solved, not the equations: with and without it a flat and a lateral case must reach the
+// same forces. Both runs stop at the same residual tolerance (1e-7 of the force scale) and the
+// same contact tolerances, so they can differ by what these leave open: friction makes the
+// equilibrium path dependent, and a different iterate sequence may settle a stick/slip node
+// elsewhere inside its tolerance. 1e-5 relative bounds that, 1e2 above the largest deviation
+// measured on the default mesh (none visible to 1e-4 N on 5.3 kN over 10 flat and 14 lateral
+// steps); a wrong CG step (a stale factor taken as the tangent) would show as non-convergence
+// or as forces off at the per-cent level.
+TEST(FeStatic, ReusedFactorizationsLeaveTheForcesUnchanged) {
+  const TireSetup& s = setup(kDefaultDesign, 48, 17);
+  for (StaticCase c : {StaticCase::kFlat, StaticCase::kLateral}) {
+    std::vector<Eigen::Vector3d> forces[2];
+    int factorizations[2] = {0, 0};
+    for (int reuse = 0; reuse < 2; ++reuse) {
+      StaticOptions o = deflection_case(c, 0.015, 3);
+      if (c == StaticCase::kLateral) {
+        o.travel = 0.004;
+        o.tangential_steps = 3;
+      }
+      o.newton.reuse_factorization = reuse == 1;
+      const CaseRun run = run_case(s, o);
+      ASSERT_TRUE(run.summary.converged()) << run.summary.BriefReport();
+      for (const auto& st : run.summary.steps) forces[reuse].push_back(st.force_n);
+      factorizations[reuse] = run.summary.factorizations;
+    }
+    ASSERT_EQ(forces[0].size(), forces[1].size());
+    for (size_t k = 0; k < forces[0].size(); ++k)
+      EXPECT_LE((forces[1][k] - forces[0][k]).norm(), 1e-5 * forces[0][k].norm())
+          << to_string(c) << " step " << k + 1;
+    EXPECT_LT(factorizations[1], factorizations[0]) << to_string(c);
+    std::printf("%s: %d factorizations exact, %d with reuse\n", to_string(c), factorizations[0], factorizations[1]);
+  }
+}

@@ -304,3 +304,71 @@ TEST(Newton, EnergySlopeLineSearchSettlesCoulombBlocksFasterThanHalving) {
   std::printf("Coulomb chain: %d iterations halving on |r|, %d on the potential's slope\n", iterations[0], iterations[1]);
   EXPECT_LT(iterations[1], iterations[0]);
 }
+
+// NewtonOptions::reuse_factorization: after the first factorization, CG on each new tangent,
+// preconditioned by the held factorization, replaces the refactorization while it reaches the
+// forcing tolerance. The Newton iteration must still reach the independent solution (bisection
+// for the spring chain; block-wise minimization for the Coulomb chain, whose tangent jumps as
+// blocks switch between stick and slip, so that CG also has to fall back) to the same 1e-10 /
+// 1e-12 m as with exact steps, and factorize less often than it iterates.
+TEST(Newton, ReusedFactorizationReachesTheSameSolutionWithFewerFactorizations) {
+  {
+    const int n = 20;
+    const double k = 1e4, k3 = 1e8, F = 500.0;
+    SpringChain chain(n, k, k3, F);
+    double lo = 0, hi = F / k;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (k * mid + k3 * mid * mid * mid > F ? hi : lo) = mid;
+    }
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
+    fetire::SymmetricSolver solver;
+    fetire::NewtonOptions opt;
+    opt.reuse_factorization = true;
+    const auto s = fetire::solve_newton(chain, u, opt, solver);
+    ASSERT_TRUE(s.converged()) << s.BriefReport();
+    EXPECT_NEAR(u[n - 1], n * lo, 1e-10);
+    EXPECT_GT(s.reused_factorizations, 0);
+    EXPECT_LT(s.factorizations, static_cast<int>(s.iterations.size()));
+    EXPECT_NE(s.BriefReport().find("CG"), std::string::npos);
+    std::printf("spring chain with reuse: %zu iterations, %d factorizations, %d CG iterations\n",
+                s.iterations.size(), s.factorizations, s.cg_iterations);
+  }
+  {
+    const int n = 8;
+    const double kt = 1e6, bound = 50.0, kc = 2e4, kp = 1e4, U = 0.02;
+    CoulombChain chain(n, kt, bound, kc, kp, U);
+    const Eigen::VectorXd ref = chain.reference();
+    Eigen::VectorXd u = Eigen::VectorXd::Constant(n, 20.0 * bound / kt);
+    fetire::SymmetricSolver solver;
+    fetire::NewtonOptions opt;
+    opt.max_iterations = 200;
+    opt.max_line_search_steps = 40;
+    opt.line_search = fetire::NewtonOptions::LineSearch::kEnergySlope;
+    opt.reuse_factorization = true;
+    opt.reuse_max_cg_iterations = 3;  // fewer than the blocks: a changed stick/slip set must fall back
+    const auto s = fetire::solve_newton(chain, u, opt, solver);
+    ASSERT_TRUE(s.converged()) << s.BriefReport();
+    EXPECT_LT((u - ref).lpNorm<Eigen::Infinity>(), 1e-12);
+    EXPECT_GT(s.reused_factorizations, 0);
+    EXPECT_GT(s.factorizations, 1);  // some steps needed a fresh factorization
+    std::printf("Coulomb chain with reuse: %zu iterations, %d factorizations, %d CG iterations\n",
+                s.iterations.size(), s.factorizations, s.cg_iterations);
+  }
+}
+
+// The reuse options are validated like the others.
+TEST(Newton, InvalidReuseOptionsAreReported) {
+  SpringChain chain(3, 1.0, 0.0, 1.0);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(3);
+  fetire::SymmetricSolver solver;
+  fetire::NewtonOptions opt;
+  opt.reuse_tolerance = 1.0;
+  auto s = fetire::solve_newton(chain, u, opt, solver);
+  EXPECT_EQ(s.termination, fetire::Termination::kFailure);
+  EXPECT_NE(s.message.find("reuse_tolerance"), std::string::npos);
+  opt = fetire::NewtonOptions{};
+  opt.reuse_max_cg_iterations = 0;
+  s = fetire::solve_newton(chain, u, opt, solver);
+  EXPECT_NE(s.message.find("reuse_max_cg_iterations"), std::string::npos);
+}

@@ -24,13 +24,23 @@ std::string NewtonOptions::Validate() const {
   if (!(sufficient_decrease > 0.0 && sufficient_decrease < 0.5)) return "sufficient_decrease must be in (0, 0.5)";
   if (!(slope_ratio > 0.0 && slope_ratio < 1.0)) return "slope_ratio must be in (0, 1)";
   if (!(min_slope_step > 0.0 && min_slope_step < 1.0)) return "min_slope_step must be in (0, 1)";
+  if (!(reuse_tolerance > 0.0 && reuse_tolerance < 1.0)) return "reuse_tolerance must be in (0, 1)";
+  if (reuse_max_cg_iterations < 1) return "reuse_max_cg_iterations must be >= 1";
   return "";
 }
 
 std::string NewtonSummary::BriefReport() const {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "Newton: %s after %zu iterations, |r| = %.3e N, %d factorizations, %.3f s",
-                to_string(termination), iterations.size(), final_residual_norm, factorizations, time_s);
+  if (reused_factorizations > 0) {
+    std::snprintf(buf, sizeof buf,
+                  "Newton: %s after %zu iterations, |r| = %.3e N, %d factorizations, %d steps by CG on an "
+                  "earlier factorization (%d CG iterations), %.3f s",
+                  to_string(termination), iterations.size(), final_residual_norm, factorizations,
+                  reused_factorizations, cg_iterations, time_s);
+  } else {
+    std::snprintf(buf, sizeof buf, "Newton: %s after %zu iterations, |r| = %.3e N, %d factorizations, %.3f s",
+                  to_string(termination), iterations.size(), final_residual_norm, factorizations, time_s);
+  }
   return std::string(buf) + (message.empty() ? "" : " (" + message + ")");
 }
 
@@ -94,6 +104,35 @@ bool energy_slope_search(NonlinearSystem& system, const NewtonOptions& options, 
   return a_lo > 0.0;
 }
 
+// Preconditioned conjugate gradients for (K + c u u^T) x = b with the factorization M held by
+// `solver` as the preconditioner, from x = 0. Stops when |b - A x| <= tolerance |b| (true) or
+// after max_iterations or at a non-positive curvature p.A p <= 0 (false). `iterations` counts
+// the products with A.
+bool preconditioned_cg(const SparseMatrix& K, const std::optional<RankOne>& rank_one, const SymmetricSolver& solver,
+                       const Eigen::VectorXd& b, double tolerance, int max_iterations, Eigen::VectorXd& x,
+                       int& iterations) {
+  const double stop = tolerance * b.norm();
+  x.setZero(b.size());
+  Eigen::VectorXd res = b, z = solver.solve(res), p = z, q(b.size());
+  double rz = res.dot(z);
+  for (iterations = 1; iterations <= max_iterations; ++iterations) {
+    q.noalias() = K.selfadjointView<Eigen::Lower>() * p;
+    if (rank_one && rank_one->c != 0.0) q += (rank_one->c * rank_one->u.dot(p)) * rank_one->u;
+    const double curvature = p.dot(q);
+    if (!(curvature > 0.0)) return false;
+    const double a = rz / curvature;
+    x += a * p;
+    res -= a * q;
+    if (res.norm() <= stop) return true;
+    z = solver.solve(res);
+    const double rz_next = res.dot(z);
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+  }
+  iterations = max_iterations;
+  return false;
+}
+
 }  // namespace
 
 NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const NewtonOptions& options,
@@ -122,10 +161,21 @@ NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const Ne
     if (!std::isfinite(rec.residual_norm)) return finish(Termination::kFailure, "the residual is not finite");
     if (rec.residual_norm <= 1e-3 * tol) return finish(Termination::kConverged, "");
 
-    if (!solver.factorize(K, rank_one)) return finish(Termination::kFailure, solver.message());
-    ++s.factorizations;
-    rec.positive_definite = solver.positive_definite();
-    const Eigen::VectorXd du = -solver.solve(r);
+    Eigen::VectorXd du;
+    bool solved = false;
+    if (options.reuse_factorization && solver.has_factorization(r.size()) && solver.positive_definite()) {
+      int cg = 0;
+      solved = preconditioned_cg(K, rank_one, solver, -r, options.reuse_tolerance, options.reuse_max_cg_iterations,
+                                 du, cg);
+      s.cg_iterations += cg;
+      if (solved) ++s.reused_factorizations;
+    }
+    if (!solved) {
+      if (!solver.factorize(K, rank_one)) return finish(Termination::kFailure, solver.message());
+      ++s.factorizations;
+      rec.positive_definite = solver.positive_definite();
+      du = -solver.solve(r);
+    }
     if (!du.allFinite()) return finish(Termination::kFailure, "the Newton step is not finite");
 
     double alpha = 0.0;

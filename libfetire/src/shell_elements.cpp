@@ -504,7 +504,8 @@ MembraneQuad::Result MembraneQuad::evaluate(const Positions& x, bool want_hessia
     res.gradient.noalias() += (w * b.transpose()) * nres;
     if (!want_hessian) continue;
     // material part B^T A B, geometric part (s_0 v v^T + s_1 t t^T + s_2 (p q^T + q p^T)) x I3
-    res.hessian.noalias() += b.transpose() * (w * a_) * b;
+    // coefficient-based product: at 12 x 3 x 12 the blocked GEMM kernel costs more than it saves
+    res.hessian.noalias() += (b.transpose() * (w * a_)).lazyProduct(b);
     const Vector3d s = w * (pt.tmat.transpose() * nres);
     const Eigen::Matrix4d g = s(0) * pt.v * pt.v.transpose() + s(1) * pt.t * pt.t.transpose() +
                               s(2) * (pt.p * pt.q.transpose() + pt.q * pt.p.transpose());
@@ -575,7 +576,7 @@ BendingCross::Result BendingCross::evaluate(const Positions& x, bool want_hessia
   if (!want_hessian) return res;
   // d2W/dx2 = A_b (J D J^T + sum_i M_i d2kappa_i/dx2); kappa_i is linear in its c_i, so the
   // sum is the Hessian of one projection n . (M_1 c_1 + M_2 c_2)
-  res.hessian.noalias() = j * (area_ * d_) * j.transpose();
+  res.hessian.noalias() = (j * (area_ * d_)).lazyProduct(j.transpose());
   add_projection_hessian<5>(s, res.moment(0) * c1 + res.moment(1) * c2,
                             res.moment(0) * w_circ_ + res.moment(1) * w_mer_, cross_u(), cross_v(),
                             area_, res.hessian);

@@ -11,6 +11,7 @@ struct SymmetricSolver::Impl {
   Eigen::Index nonzeros = -1;
   bool llt_analyzed = false;
   bool ldlt_analyzed = false;
+  bool factorized = false;  // the last factorize() succeeded
   // Sherman–Morrison data: z = K^{-1} u and the scalar 1 + c u.z
   std::optional<RankOne> rank_one;
   Eigen::VectorXd z;
@@ -30,6 +31,7 @@ SymmetricSolver::~SymmetricSolver() = default;
 bool SymmetricSolver::factorize(const SparseMatrix& K, const std::optional<RankOne>& rank_one) {
   Impl& d = *impl_;
   message_.clear();
+  d.factorized = false;
   if (K.rows() != d.rows || K.nonZeros() != d.nonzeros) {
     d.rows = K.rows();
     d.nonzeros = K.nonZeros();
@@ -70,8 +72,11 @@ bool SymmetricSolver::factorize(const SparseMatrix& K, const std::optional<RankO
       return false;
     }
   }
+  d.factorized = true;
   return true;
 }
+
+bool SymmetricSolver::has_factorization(Eigen::Index n) const { return impl_->factorized && impl_->rows == n; }
 
 Eigen::VectorXd SymmetricSolver::solve(const Eigen::VectorXd& b) const {
   const Impl& d = *impl_;

@@ -246,6 +246,8 @@ bool LoadCaseRunner::solve(const PathState& from, const RoadPosition& to, const 
     NewtonSummary ns = solve_newton(system, out.u, options_.newton, solver_);
     stats.newton_iterations += static_cast<int>(ns.iterations.size());
     s_.newton_iterations += static_cast<int>(ns.iterations.size());
+    s_.factorizations += ns.factorizations;
+    s_.cg_iterations += ns.cg_iterations;
     if (!ns.converged()) {
       message = ns.BriefReport();
       return false;

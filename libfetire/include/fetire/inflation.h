@@ -23,7 +23,13 @@ struct InflationOptions {
   int max_cutbacks = 6;            ///< halvings of a failed increment before giving up
   double temperature_k = 293.15;   ///< gas temperature [K]
   double atmospheric_pressure_pa = 101325.0;  ///< [Pa]
-  NewtonOptions newton;
+  /// Newton settings; an earlier factorization is reused as the CG preconditioner (the
+  /// inflation tangent is positive definite on a fixed rim, and changes smoothly with pressure).
+  NewtonOptions newton = [] {
+    NewtonOptions n;
+    n.reuse_factorization = true;
+    return n;
+  }();
   std::string Validate() const;
 };
 

@@ -62,6 +62,23 @@ struct NewtonOptions {
   /// kEnergySlope hands over to kResidualNorm for an iteration whose slope search ends below
   /// this step length [-] (a kink or jump of the potential along du), in (0, 1)
   double min_slope_step = 1e-3;
+  /// Reuse the last Cholesky factorization held by the solver (from an earlier iteration or an
+  /// earlier solve) as the preconditioner of conjugate gradients on the current tangent, and
+  /// factorize afresh only when CG misses reuse_tolerance within reuse_max_cg_iterations. Between
+  /// Newton iterations and load steps the tangent changes by the contact nodes that touched down,
+  /// lifted off or changed between stick and slip, and by the smooth geometric change: a low-rank
+  /// plus small perturbation, which CG with the old factor resolves in a few iterations, each
+  /// costing a triangular solve and a product (about 1/40 of a factorization on the tire mesh).
+  /// Needs a positive definite tangent (CG reports a non-positive curvature and then refactorizes).
+  bool reuse_factorization = false;
+  /// CG accepts the step when |K du + r| <= reuse_tolerance |r| [-], in (0, 1). An inexact
+  /// Newton step with forcing term eta contracts the residual by about eta near the solution, so
+  /// 1e-4 costs no iteration where the residual falls from ~1e-3 to the tolerance in two steps
+  /// anyway (the flat benchmark case: 132 Newton iterations with exact and with these steps).
+  double reuse_tolerance = 1e-4;
+  /// CG iterations before a fresh factorization, >= 1. A factorization of the default tire
+  /// mesh costs about 50 CG iterations (55 ms against 1.1 ms); typical reused steps take 8-12.
+  int reuse_max_cg_iterations = 20;
   /// Empty when valid; else names the field and the bound it violates.
   std::string Validate() const;
 };
@@ -80,6 +97,8 @@ struct NewtonSummary {
   std::vector<NewtonIteration> iterations;
   double final_residual_norm = 0.0;  ///< [N]
   int factorizations = 0;
+  int reused_factorizations = 0;  ///< iterations solved by CG on an earlier factorization
+  int cg_iterations = 0;          ///< CG iterations, including those of attempts that fell back
   double time_s = 0.0;
   bool converged() const { return termination == Termination::kConverged; }
   /// One line: termination, iterations, final residual, time.

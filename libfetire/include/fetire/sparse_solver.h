@@ -39,6 +39,9 @@ class SymmetricSolver {
   /// x = (K + c u u^T)^{-1} b with the last factorization.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
+  /// True when a factorization of size n is held (solve() may be called for vectors of size n).
+  bool has_factorization(Eigen::Index n) const;
+
   /// Which factorization the last factorize() used.
   Method method() const { return method_; }
   /// True when the last factorization found K positive definite (Cholesky succeeded).

@@ -107,6 +107,7 @@ struct StaticOptions {
     NewtonOptions n;
     n.relative_residual_tolerance = 1e-7;
     n.line_search = NewtonOptions::LineSearch::kEnergySlope;
+    n.reuse_factorization = true;
     return n;
   }();
   InflationOptions inflation;  ///< pressure_pa must be set; its temperature is the gas temperature
@@ -170,6 +171,8 @@ struct StaticSummary {
   double max_deflection_m = 0.0;    ///< deflection at which the road reaches the rim flange [m]
   double gas_kappa = 1.0;           ///< isothermal
   int newton_iterations = 0;
+  int factorizations = 0;           ///< numeric factorizations of the load case's tangents
+  int cg_iterations = 0;            ///< CG iterations on earlier factorizations (NewtonOptions::reuse_factorization)
   double solve_time_s = 0.0;        ///< the load case after inflation [s]
   bool converged() const { return termination == Termination::kConverged; }
   /// One line: case, termination, steps, final forces, time.
