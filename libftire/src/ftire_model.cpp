@@ -242,7 +242,7 @@ std::string FTireStaticOptions::Validate() const {
 FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
                                       const RimPose& pose, double pressure,
                                       const FTireStaticOptions& options, FTireState& state,
-                                      FTireOutput& output) {
+                                      FTireOutput& output, FTireStaticWorkspace* workspace) {
   if (const std::string m = options.Validate(); !m.empty())
     throw InputError("FTire static options: " + m);
   FTireStaticSummary summary;
@@ -258,8 +258,10 @@ FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
   const double relaxed = INFINITY;
 
   Eigen::VectorXd q = state.belt.position;
-  BeltForces bf;
-  ContactResult cf;
+  FTireStaticWorkspace local;
+  FTireStaticWorkspace& ws = workspace ? *workspace : local;
+  BeltForces& bf = ws.belt;
+  ContactResult& cf = ws.contact;
   const auto residual = [&](const Eigen::VectorXd& at, bool jac) {
     evaluate_belt(belt, cond, state.belt, at, v0, relaxed, jac, bf);
     co.with_jacobians = jac;
@@ -290,17 +292,21 @@ FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
       return summary;
     }
     const Eigen::VectorXd dq = band.solve(-r);
-    // backtracking on |r|: the contact set and the friction states switch inside a step
+    // backtracking on |r|: the contact set and the friction states switch inside a step. The
+    // full step, accepted in most iterations, is evaluated with the tangent at once (saving a
+    // second evaluation at the same point); a shorter one gets its tangent after acceptance.
     double alpha = 1.0;
     Eigen::VectorXd q_try, r_try;
+    bool tangent_at_try = false;
     for (int ls = 0; ls < 8; ++ls) {
       q_try = q + alpha * dq;
-      r_try = residual(q_try, false);
+      tangent_at_try = ls == 0;
+      r_try = residual(q_try, tangent_at_try);
       if (r_try.lpNorm<Eigen::Infinity>() < summary.residual_norm) break;
       alpha *= 0.5;
     }
     q = q_try;
-    r = residual(q, true);
+    r = alpha == 1.0 && tangent_at_try ? r_try : residual(q, true);
   }
   if (!summary.converged) {
     std::ostringstream m;

@@ -110,13 +110,15 @@ FTireStaticCaseSummary ftire_static_load_case(
   summary.touch_height_m = lowest + cleat_height;
 
   const FTireStaticOptions& so = o.solver;
+  FTireStaticWorkspace own;
+  FTireStaticWorkspace* workspace = o.workspace ? o.workspace : &own;
   int total_iterations = 0;
   const auto solve = [&](double d, double s, double psi, FTireState& st, FTireOutput& out) {
     const double sx = o.load_case == StaticCase::kLongitudinal ? s : 0.0;
     const double sy = o.load_case == StaticCase::kLateral ? s : 0.0;
     const FTireStaticSummary r = solve_ftire_static(
         model, the_road, static_pose(camber, psi, sx, sy, summary.touch_height_m - d), o.pressure, so,
-        st, out);
+        st, out, workspace);
     total_iterations += r.iterations;
     return r;
   };

@@ -223,8 +223,9 @@ std::vector<double> loading_path(const std::vector<double>& d, int upto, double 
 // F_z at the data points 0..upto of a run, or nullopt with `failure` set.
 std::optional<std::vector<double>> run_static(const FTireModel& model, const StaticRun& run,
                                               double pressure, int upto, double max_step,
-                                              std::string& failure) {
+                                              std::string& failure, FTireStaticWorkspace* workspace = nullptr) {
   FTireStaticCaseOptions o;
+  o.workspace = workspace;
   o.load_case = run.load_case;
   o.pressure = pressure;
   o.cleat = run.cleat;
@@ -251,8 +252,31 @@ struct Evaluation {
   std::vector<double> achieved;  // per fitted target
 };
 
+// Static-solve buffers for concurrent evaluations: each evaluation takes one and returns it,
+// so that the buffers (and the belt tangent's sparsity pattern) live from one evaluation to the
+// next instead of being allocated, faulted in and sorted anew (FTireStaticWorkspace). Owned by
+// one solve; at most one buffer per thread that evaluates at once.
+class WorkspacePool {
+ public:
+  std::unique_ptr<FTireStaticWorkspace> take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.empty()) return std::make_unique<FTireStaticWorkspace>();
+    std::unique_ptr<FTireStaticWorkspace> w = std::move(free_.back());
+    free_.pop_back();
+    return w;
+  }
+  void give(std::unique_ptr<FTireStaticWorkspace> w) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(std::move(w));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<FTireStaticWorkspace>> free_;
+};
+
 Evaluation evaluate(const Fixed& fixed, const PressureProblem& pp, const Point& x,
-                    double max_step, bool with_static = true) {
+                    double max_step, bool with_static = true, WorkspacePool* pool = nullptr) {
   Evaluation e;
   e.achieved.assign(pp.targets.size(), 0.0);
   try {
@@ -270,6 +294,17 @@ Evaluation evaluate(const Fixed& fixed, const PressureProblem& pp, const Point& 
     std::vector<BeltWaveReduction> red;
     std::vector<std::vector<BeltWaveMode>> modes;
     std::vector<std::optional<std::vector<double>>> forces(pp.runs.size());
+    // shared by the runs of this evaluation (and, from the pool, with earlier evaluations)
+    std::unique_ptr<FTireStaticWorkspace> owned =
+        pool ? pool->take() : std::make_unique<FTireStaticWorkspace>();
+    struct Return {
+      WorkspacePool* pool;
+      std::unique_ptr<FTireStaticWorkspace>& w;
+      ~Return() {
+        if (pool) pool->give(std::move(w));
+      }
+    } give_back{pool, owned};
+    FTireStaticWorkspace& workspace = *owned;
     for (std::size_t i = 0; i < pp.targets.size(); ++i) {
       const FitTarget& t = pp.targets[i];
       if (t.mode) {
@@ -288,7 +323,7 @@ Evaluation evaluate(const Fixed& fixed, const PressureProblem& pp, const Point& 
         auto& f = forces[static_cast<std::size_t>(t.run)];
         if (!f) {
           const StaticRun& run = pp.runs[static_cast<std::size_t>(t.run)];
-          f = run_static(*tire, run, pp.pressure, run.fit_upto, max_step, e.failure);
+          f = run_static(*tire, run, pp.pressure, run.fit_upto, max_step, e.failure, &workspace);
           if (!f) return e;
         }
         e.achieved[i] = (*f)[static_cast<std::size_t>(t.index)];
@@ -395,7 +430,7 @@ class TargetCost final : public ceres::CostFunction {
     std::string failure;
     const std::optional<Point> x = point(z, failure);
     Evaluation e;
-    if (x) e = evaluate(fixed_, pp_, *x, options_.max_static_step);
+    if (x) e = evaluate(fixed_, pp_, *x, options_.max_static_step, true, &pool_);
     else e.failure = failure;
     ++evaluations_;
     if (!e.ok) {
@@ -457,6 +492,7 @@ class TargetCost final : public ceres::CostFunction {
   std::string& last_failure_;
   std::mutex& failure_mutex_;
   std::vector<int> rows_, unknowns_;
+  mutable WorkspacePool pool_;
 };
 
 // Newton on the square system with Broyden's rank-one updates of the forward-difference

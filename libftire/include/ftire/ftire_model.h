@@ -167,12 +167,23 @@ struct FTireStaticSummary {
 };
 
 /// Quasi-static equilibrium of the belt at a fixed rim pose (rim at rest, Maxwell elements
+/// Buffers of solve_ftire_static that keep their memory, and the tangent's sparsity pattern,
+/// from one call to the next on the same model: a sequence of solves (a load case's steps,
+/// preprocessing's static targets) passes one, so that it does not allocate, fault in and
+/// re-sort the belt's triplet lists and the 20k-element tread state at every call (that was
+/// about half of a preprocessing evaluation). One per thread; the contents carry no results.
+struct FTireStaticWorkspace {
+  BeltForces belt;
+  ContactResult contact;
+};
+
 /// relaxed, the spring-friction and tread shear elements incremental from `state`), pressure
 /// [Pa, gauge]. Newton with the analytic tangent of belt and contact and a backtracking line
 /// search on |r|. On success `state` becomes the equilibrium and `output` its forces.
+/// `workspace` (optional) is reused across calls (see FTireStaticWorkspace).
 FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
                                       const RimPose& pose, double pressure,
                                       const FTireStaticOptions& options, FTireState& state,
-                                      FTireOutput& output);
+                                      FTireOutput& output, FTireStaticWorkspace* workspace = nullptr);
 
 }  // namespace ftire

@@ -44,6 +44,10 @@ struct FTireStaticCaseOptions {
   /// flat case only: a road to load the tire on instead of the level road at z = 0 (a drum at
   /// rest, say); d stays counted from the touch of the plane z = 0. Must outlive the call.
   const Road* road = nullptr;
+  /// Buffers for the solves (FTireStaticWorkspace), or nullptr for the case's own: pass one to
+  /// a sequence of cases on the same model so that they share it. Not thread-safe: one per
+  /// thread. Must outlive the call.
+  FTireStaticWorkspace* workspace = nullptr;
   std::string Validate() const;
 };
 
