@@ -6,7 +6,8 @@
 // Jacobian columns (wall time is the figure; CPU time counts both threads' work).
 //   Cold:      from the closed-form ring estimates.
 //   WarmNear:  from the internal data of a neighbour (the same tire 3 % stiffer radially, 5 %
-//              stiffer in bending), the situation of one fit step; /1 also with its Jacobians.
+//              stiffer in bending), the situation of one fit step; jacobians:1 also with its
+//              Jacobians; reassess:1 with the targets evaluated again on the written data.
 //   WarmSame:  from its own solution (a cached-hash miss after an unrelated edit).
 //
 // Sample run:
@@ -23,9 +24,13 @@ namespace {
 
 const std::string kData = std::string(FTIRE_SOURCE_DIR) + "/tests/data/ftire/model_205_55R16.yaml";
 
-ftire::PreprocessOptions options() {
+// as a fit's inner loop sets them: no validation figures, the fitted targets reported from the
+// solver's own evaluations (reassess = false, tested equal to the reassessment); reassess
+// (argument `reassess`) adds one static evaluation per pressure
+ftire::PreprocessOptions options(bool reassess = false) {
   ftire::PreprocessOptions o;
   o.validate = false;
+  o.reassess = reassess;
   o.threads = 2;
   return o;
 }
@@ -43,7 +48,7 @@ void run(benchmark::State& st, const ftire::TireDataFile& file, const ftire::Pre
 }
 
 void BM_PreprocessCold(benchmark::State& st) {
-  run(st, ftire::load_tire_data_file(kData), options());
+  run(st, ftire::load_tire_data_file(kData), options(st.range(0) == 1));
 }
 
 // the neighbour: scale the vertical forces and frequencies of the data by what 3 % more radial
@@ -62,7 +67,7 @@ void BM_PreprocessWarmNear(benchmark::State& st) {
   rq.deflections = file.basic.static_data[0].flat->deflection;
   ftire::TireDataFile near;
   near.basic = ftire::model_basic_data(truth2, "bench", rq);
-  ftire::PreprocessOptions o = options();
+  ftire::PreprocessOptions o = options(st.range(1) == 1);
   o.warm_start = first.internal;
   if (st.range(0) == 1) o.warm_jacobians = first.jacobians;
   run(st, near, o);
@@ -77,9 +82,16 @@ void BM_PreprocessWarmSame(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(BM_PreprocessCold)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
-// argument 1: also the first solve's Jacobians (PreprocessOptions::warm_jacobians)
-BENCHMARK(BM_PreprocessWarmNear)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_PreprocessCold)->ArgName("reassess")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+// jacobians 1: also the first solve's Jacobians (PreprocessOptions::warm_jacobians)
+BENCHMARK(BM_PreprocessWarmNear)
+    ->ArgNames({"jacobians", "reassess"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 BENCHMARK(BM_PreprocessWarmSame)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 BENCHMARK_MAIN();

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -340,6 +341,56 @@ TEST(Preprocess, AWarmStartFromANearbySetNeedsFewerEvaluations) {
   ASSERT_TRUE(again.ok()) << again.FullReport();
   EXPECT_EQ(again.iterations, 0);
   EXPECT_EQ(again.evaluations, 1);  // the start check only
+}
+
+// PreprocessOptions::reassess = false (a fit's inner loop) reports the fitted targets from the
+// solver's own evaluation at each solution instead of evaluating them again with the model the
+// written internal data loads. That shortcut is sound only if both models are the same: the
+// one built from the solver's unknowns (with the previous dampers, which no undamped mode and no
+// static force at rest sees) and the one loaded from the file (dampers solved, the second
+// pressure through the pressure law). So both reports must list the same fitted targets with
+// the same values, to 1e-9 relative: round-off of the pressure law and of the damper solve (A c
+// against the projection), carried through static paths whose solver stops at 1e-7 of the
+// contact forces. Measured: forces identical, frequencies and damping ratios within 2e-16.
+TEST(Preprocess, TheSolversReportOfTheTargetsEqualsTheReassessment) {
+  const TireDataFile file = load_tire_data_file(std::string(FTIRE_SOURCE_DIR) + "/tests/data/ftire/model_205_55R16.yaml");
+  ASSERT_EQ(file.basic.static_data.size(), 2u);  // two pressures: the pressure law is exercised
+  PreprocessOptions o;
+  o.validate = false;
+  const PreprocessSummary full = preprocess_tire_data(file, "reassessed", o);
+  ASSERT_TRUE(full.ok()) << full.FullReport();
+  o.reassess = false;
+  const PreprocessSummary quick = preprocess_tire_data(file, "solver", o);
+  ASSERT_TRUE(quick.ok()) << quick.FullReport();
+  // the fitted targets; the reassessment also reports the curves' other points up to the last
+  // fitted one (validation), which the solver does not evaluate
+  ASSERT_EQ(quick.targets.size(),
+            static_cast<std::size_t>(std::count_if(full.targets.begin(), full.targets.end(),
+                                                   [](const PreprocessTarget& t) { return t.fitted; })));
+  int forces = 0, modal = 0;
+  double worst_force = 0.0, worst_modal = 0.0;
+  for (const PreprocessTarget& q : quick.targets) {
+    const auto f = std::find_if(full.targets.begin(), full.targets.end(),
+                                [&](const PreprocessTarget& t) { return t.key == q.key; });
+    ASSERT_NE(f, full.targets.end()) << q.key;
+    EXPECT_TRUE(q.fitted);
+    EXPECT_EQ(q.target, f->target) << q.key;
+    EXPECT_EQ(q.tolerance, f->tolerance) << q.key;
+    EXPECT_NEAR(q.achieved, f->achieved, 1e-9 * std::abs(f->achieved)) << q.key;
+    (q.unit == "N" ? forces : modal) += 1;
+    double& worst = q.unit == "N" ? worst_force : worst_modal;
+    worst = std::max(worst, std::abs(q.achieved / f->achieved - 1.0));
+  }
+  std::printf("solver's report against the reassessment: forces %.2e, modal %.2e relative at most\n",
+              worst_force, worst_modal);
+  EXPECT_GT(forces, 0);
+  EXPECT_GT(modal, 0);
+  // and the same internal data: the report is all that differs
+  ASSERT_EQ(quick.internal.size(), full.internal.size());
+  for (std::size_t i = 0; i < quick.internal.size(); ++i) EXPECT_EQ(quick.internal[i], full.internal[i]);
+  // validation needs the reassessment
+  o.validate = true;
+  EXPECT_NE(o.Validate().find("reassess"), std::string::npos);
 }
 
 TEST(Preprocess, RollingAtTwoSpeedsRecoversTheMaxwellElements) {

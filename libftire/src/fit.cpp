@@ -310,6 +310,7 @@ class Evaluator {
     po.tolerance = plan_.preprocess_tolerance;
     po.warm_tolerance = plan_.preprocess_warm_tolerance;
     po.validate = false;
+    po.reassess = false;  // the targets as the solver met them: one static evaluation less per pressure
     po.threads = threads;
     po.max_iterations = 60;
     if (warm) {

@@ -416,6 +416,14 @@ class TargetCost final : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(m);
   }
   const std::vector<int>& unknowns() const { return unknowns_; }
+  /// Every target's achieved value (pp.targets order) of a successful evaluation at exactly z,
+  /// if it is among the last 16.
+  std::optional<std::vector<double>> achieved_at(const std::vector<double>& z) const {
+    std::lock_guard<std::mutex> lock(recent_mutex_);
+    for (auto it = recent_.rbegin(); it != recent_.rend(); ++it)
+      if (it->first == z) return it->second;
+    return std::nullopt;
+  }
 
   /// The point for solver unknowns z: static unknowns from z, modal ones solved for them.
   std::optional<Point> point(const double* z, std::string& failure) const {
@@ -437,6 +445,12 @@ class TargetCost final : public ceres::CostFunction {
       std::lock_guard<std::mutex> lock(failure_mutex_);
       last_failure_ = e.failure;
       return false;
+    }
+    {
+      // the last few successful evaluations, for achieved_at()
+      std::lock_guard<std::mutex> lock(recent_mutex_);
+      recent_.emplace_back(std::vector<double>(z, z + num_residuals()), e.achieved);
+      if (recent_.size() > 16) recent_.erase(recent_.begin());
     }
     for (std::size_t k = 0; k < rows_.size(); ++k) {
       const auto i = static_cast<std::size_t>(rows_[k]);
@@ -493,6 +507,8 @@ class TargetCost final : public ceres::CostFunction {
   std::mutex& failure_mutex_;
   std::vector<int> rows_, unknowns_;
   mutable WorkspacePool pool_;
+  mutable std::mutex recent_mutex_;
+  mutable std::vector<std::pair<std::vector<double>, std::vector<double>>> recent_;
 };
 
 // Newton on the square system with Broyden's rank-one updates of the forward-difference
@@ -619,6 +635,7 @@ std::string PreprocessOptions::Validate() const {
   if (!(tolerance > 0.0 && tolerance <= 0.01)) return "tolerance must be in (0, 0.01]";
   if (max_iterations < 1) return "max_iterations must be >= 1";
   if (threads < 1) return "threads must be >= 1";
+  if (!reassess && (validate || fit_rolling)) return "reassess = false needs validate = false and fit_rolling = false";
   if (!(max_static_step > 0.0 && max_static_step <= 0.01))
     return "max_static_step must be in (0, 0.01] m";
   return {};
@@ -1026,6 +1043,59 @@ std::optional<std::vector<double>> rolling_pair(const FTireModel& model, double 
 
 // Every fitted target and validation figure with the model exactly as `file` (which has
 // internal data) loads it; appends to summary.targets, fitted first.
+// The fitted targets from the solver's last evaluation at each pressure's solution (modal
+// frequencies and static forces) and from the damper solve (damping ratios A c), for
+// PreprocessOptions::reassess = false. False (nothing reported) where that is not available:
+// reassess on, validation or the rolling fit wanted, a pressure whose solution point was not
+// among the cached evaluations, or a fitted mode without one of the four dampers' ratios.
+bool report_from_solver(const Setup& setup, const PreprocessOptions& options,
+                        const std::vector<std::optional<std::vector<double>>>& achieved,
+                        const std::vector<Eigen::Vector4d>& damping, PreprocessSummary& summary) {
+  if (options.reassess || options.validate || options.fit_rolling) return false;
+  if (achieved.size() != setup.problems.size() || damping.size() != setup.problems.size()) return false;
+  const char* dnames[4] = {"in_plane_rotation", "in_plane_translation", "out_of_plane_translation",
+                           "out_of_plane_rotation"};
+  std::vector<PreprocessTarget> fitted;
+  const auto add = [&](std::string key, std::string unit, double target, double value, double tol,
+                       std::string note) {
+    PreprocessTarget t;
+    t.key = std::move(key);
+    t.unit = std::move(unit);
+    t.target = target;
+    t.achieved = value;
+    t.relative_error = target != 0.0 ? value / target - 1.0 : value;
+    t.fitted = true;
+    t.tolerance = tol;
+    t.note = std::move(note) + " (the solver's evaluation)";
+    fitted.push_back(std::move(t));
+  };
+  for (std::size_t pi = 0; pi < setup.problems.size(); ++pi) {
+    const PressureProblem& pp = setup.problems[pi];
+    if (!achieved[pi]) return false;
+    const std::vector<double>& v = *achieved[pi];
+    const std::string mkey = "modal[" + std::to_string(pp.modal_index) + "].modes.";
+    for (std::size_t i = 0; i < pp.targets.size(); ++i) {
+      const FitTarget& t = pp.targets[i];
+      if (!t.mode) {
+        add(t.key, "N", t.target, v[i], kForceTolerance, t.note + ", fixes " + unknown_name(t.unknown));
+        continue;
+      }
+      add(t.key, "Hz", t.target, v[i], kFrequencyTolerance, std::string("fixes ") + unknown_name(t.unknown));
+      const std::string name = t.key.substr(mkey.size(), t.key.size() - mkey.size() - 10);
+      for (const Mode& md : pp.modal->modes) {
+        if (md.name != name) continue;
+        int j = 0;
+        while (j < 4 && name != dnames[j]) ++j;
+        if (j == 4) return false;
+        add(mkey + name + ".damping_ratio", "-", md.damping_ratio, damping[pi](j), kDampingTolerance,
+            "projected modal damping");
+      }
+    }
+  }
+  for (PreprocessTarget& t : fitted) summary.targets.push_back(std::move(t));
+  return true;
+}
+
 void assess(const TireDataFile& file, const std::string& label, const Setup& setup,
             const PreprocessOptions& options, PreprocessSummary& summary) {
   const std::unique_ptr<FTireModel> model = load_ftire_model(file, label);
@@ -1197,6 +1267,10 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
   std::atomic<int> evaluations{0};
   std::vector<Point> solved;
   std::vector<Dampers> dampers;
+  // without options.reassess: every target's value at each pressure's solution, from the
+  // solver's own evaluation there, and the four damping ratios the dampers give (A c)
+  std::vector<std::optional<std::vector<double>>> solver_achieved;
+  std::vector<Eigen::Vector4d> solver_damping;
   for (std::size_t pi = 0; pi < problems.size(); ++pi) {
     PressureProblem& pp = problems[pi];
     if (pi > 0 && options.warm_start.empty()) {
@@ -1268,6 +1342,7 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
     const Point x = *xs;
     pp.start = x;
     solved.push_back(x);
+    solver_achieved.push_back(options.reassess ? std::nullopt : cost->achieved_at(z));
 
     // the solver's last residual (the frequencies hold exactly at every point); assess() below
     // evaluates every target again with the written data
@@ -1321,6 +1396,7 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
       }
     pp.dampers = {c(0), c(1), c(2), c(3)};
     dampers.push_back(pp.dampers);
+    solver_damping.push_back(a * c);
   }
 
   // ---- the pressure law through both pressures ----
@@ -1416,7 +1492,8 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
   summary.internal = belt_internal_values(out);
 
   // ---- every target again with the model as the file will load it, then validation ----
-  {
+  // (or, without options.reassess, the fitted targets as the solver met them)
+  if (!report_from_solver(setup, options, solver_achieved, solver_damping, summary)) {
     TireDataFile written = file;
     written.preprocessed = preprocessed_data_for(file, summary);
     assess(written, label, setup, options, summary);

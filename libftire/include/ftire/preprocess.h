@@ -66,6 +66,13 @@ struct PreprocessOptions {
   double warm_tolerance = 0.0;
   /// [m] largest step of the static loading paths between measured deflections
   double max_static_step = 0.005;
+  /// Evaluate every fitted target again with the model as the written file loads it (the round
+  /// trip of the internal data and the pressure law through both pressures; one more static
+  /// evaluation per pressure). Off, the fitted targets are reported from the solver's own
+  /// evaluation at each solution and the damping ratios from the damper solve, noted as such
+  /// (needs validate = false and fit_rolling = false). A fit's inner loop turns it off: the round
+  /// trip is the same code for every candidate, and the tests check that both reports agree.
+  bool reassess = true;
   std::string Validate() const;
 };
 
