@@ -1043,6 +1043,21 @@ std::optional<std::vector<double>> rolling_pair(const FTireModel& model, double 
 
 // Every fitted target and validation figure with the model exactly as `file` (which has
 // internal data) loads it; appends to summary.targets, fitted first.
+// A reported figure; fitted (in the square target set) when it has an acceptance tolerance.
+PreprocessTarget make_target(std::string key, std::string unit, double target, double achieved, double tol,
+                             std::string note) {
+  PreprocessTarget t;
+  t.key = std::move(key);
+  t.unit = std::move(unit);
+  t.target = target;
+  t.achieved = achieved;
+  t.relative_error = target != 0.0 ? achieved / target - 1.0 : achieved;
+  t.fitted = tol > 0.0;
+  t.tolerance = tol;
+  t.note = std::move(note);
+  return t;
+}
+
 // The fitted targets from the solver's last evaluation at each pressure's solution (modal
 // frequencies and static forces) and from the damper solve (damping ratios A c), for
 // PreprocessOptions::reassess = false. False (nothing reported) where that is not available:
@@ -1058,16 +1073,8 @@ bool report_from_solver(const Setup& setup, const PreprocessOptions& options,
   std::vector<PreprocessTarget> fitted;
   const auto add = [&](std::string key, std::string unit, double target, double value, double tol,
                        std::string note) {
-    PreprocessTarget t;
-    t.key = std::move(key);
-    t.unit = std::move(unit);
-    t.target = target;
-    t.achieved = value;
-    t.relative_error = target != 0.0 ? value / target - 1.0 : value;
-    t.fitted = true;
-    t.tolerance = tol;
-    t.note = std::move(note) + " (the solver's evaluation)";
-    fitted.push_back(std::move(t));
+    fitted.push_back(make_target(std::move(key), std::move(unit), target, value, tol,
+                                 std::move(note) + " (the solver's evaluation)"));
   };
   for (std::size_t pi = 0; pi < setup.problems.size(); ++pi) {
     const PressureProblem& pp = setup.problems[pi];
@@ -1103,16 +1110,7 @@ void assess(const TireDataFile& file, const std::string& label, const Setup& set
   std::vector<PreprocessTarget> fitted, validation;
   const auto add = [](std::vector<PreprocessTarget>& to, std::string key, std::string unit,
                       double target, double achieved, double tol, std::string note) {
-    PreprocessTarget t;
-    t.key = std::move(key);
-    t.unit = std::move(unit);
-    t.target = target;
-    t.achieved = achieved;
-    t.relative_error = target != 0.0 ? achieved / target - 1.0 : achieved;
-    t.fitted = tol > 0.0;
-    t.tolerance = tol;
-    t.note = std::move(note);
-    to.push_back(std::move(t));
+    to.push_back(make_target(std::move(key), std::move(unit), target, achieved, tol, std::move(note)));
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const PressureProblem& pp : setup.problems) {
