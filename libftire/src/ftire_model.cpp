@@ -242,7 +242,8 @@ std::string FTireStaticOptions::Validate() const {
 FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
                                       const RimPose& pose, double pressure,
                                       const FTireStaticOptions& options, FTireState& state,
-                                      FTireOutput& output, FTireStaticWorkspace* workspace) {
+                                      FTireOutput& output, FTireStaticWorkspace* workspace,
+                                      const Eigen::VectorXd* start) {
   if (const std::string m = options.Validate(); !m.empty())
     throw InputError("FTire static options: " + m);
   FTireStaticSummary summary;
@@ -257,7 +258,7 @@ FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
   co.time_step = INFINITY;
   const double relaxed = INFINITY;
 
-  Eigen::VectorXd q = state.belt.position;
+  Eigen::VectorXd q = start ? *start : state.belt.position;
   FTireStaticWorkspace local;
   FTireStaticWorkspace& ws = workspace ? *workspace : local;
   BeltForces& bf = ws.belt;

@@ -180,10 +180,13 @@ struct FTireStaticWorkspace {
 /// relaxed, the spring-friction and tread shear elements incremental from `state`), pressure
 /// [Pa, gauge]. Newton with the analytic tangent of belt and contact and a backtracking line
 /// search on |r|. On success `state` becomes the equilibrium and `output` its forces.
-/// `workspace` (optional) is reused across calls (see FTireStaticWorkspace).
+/// `workspace` (optional) is reused across calls (see FTireStaticWorkspace). `start` (optional)
+/// is Newton's first iterate instead of state.belt.position (a predictor); the increments of
+/// the friction elements are still taken from `state`.
 FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
                                       const RimPose& pose, double pressure,
                                       const FTireStaticOptions& options, FTireState& state,
-                                      FTireOutput& output, FTireStaticWorkspace* workspace = nullptr);
+                                      FTireOutput& output, FTireStaticWorkspace* workspace = nullptr,
+                                      const Eigen::VectorXd* start = nullptr);
 
 }  // namespace ftire
