@@ -307,7 +307,7 @@ FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
       alpha *= 0.5;
     }
     q = q_try;
-    r = alpha == 1.0 && tangent_at_try ? r_try : residual(q, true);
+    r = tangent_at_try ? r_try : residual(q, true);
   }
   if (!summary.converged) {
     std::ostringstream m;

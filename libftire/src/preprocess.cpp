@@ -41,6 +41,10 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kFrequencyTolerance = 0.005;
 constexpr double kForceTolerance = 0.01;
 constexpr double kDampingTolerance = 0.02;
+// the modes whose projected damping ratios fix the four dampers (tangential, radial, lateral,
+// torsion-to-rim), in the dampers' order
+constexpr const char* kDamperModes[4] = {"in_plane_rotation", "in_plane_translation",
+                                         "out_of_plane_translation", "out_of_plane_rotation"};
 
 std::string num(double v, int precision = 6) {
   std::ostringstream s;
@@ -258,6 +262,23 @@ struct Evaluation {
 // one solve; at most one buffer per thread that evaluates at once.
 class WorkspacePool {
  public:
+  /// A buffer held until the lease ends; without a pool, a buffer of its own.
+  class Lease {
+   public:
+    explicit Lease(WorkspacePool* pool) : pool_(pool), w_(pool ? pool->take() : std::make_unique<FTireStaticWorkspace>()) {}
+    ~Lease() {
+      if (pool_) pool_->give(std::move(w_));
+    }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    FTireStaticWorkspace& operator*() const { return *w_; }
+
+   private:
+    WorkspacePool* pool_;
+    std::unique_ptr<FTireStaticWorkspace> w_;
+  };
+
+ private:
   std::unique_ptr<FTireStaticWorkspace> take() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (free_.empty()) return std::make_unique<FTireStaticWorkspace>();
@@ -270,7 +291,6 @@ class WorkspacePool {
     free_.push_back(std::move(w));
   }
 
- private:
   std::mutex mutex_;
   std::vector<std::unique_ptr<FTireStaticWorkspace>> free_;
 };
@@ -295,16 +315,8 @@ Evaluation evaluate(const Fixed& fixed, const PressureProblem& pp, const Point& 
     std::vector<std::vector<BeltWaveMode>> modes;
     std::vector<std::optional<std::vector<double>>> forces(pp.runs.size());
     // shared by the runs of this evaluation (and, from the pool, with earlier evaluations)
-    std::unique_ptr<FTireStaticWorkspace> owned =
-        pool ? pool->take() : std::make_unique<FTireStaticWorkspace>();
-    struct Return {
-      WorkspacePool* pool;
-      std::unique_ptr<FTireStaticWorkspace>& w;
-      ~Return() {
-        if (pool) pool->give(std::move(w));
-      }
-    } give_back{pool, owned};
-    FTireStaticWorkspace& workspace = *owned;
+    const WorkspacePool::Lease lease(pool);
+    FTireStaticWorkspace& workspace = *lease;
     for (std::size_t i = 0; i < pp.targets.size(); ++i) {
       const FitTarget& t = pp.targets[i];
       if (t.mode) {
@@ -446,7 +458,7 @@ class TargetCost final : public ceres::CostFunction {
       last_failure_ = e.failure;
       return false;
     }
-    {
+    if (!options_.reassess) {
       // the last few successful evaluations, for achieved_at()
       std::lock_guard<std::mutex> lock(recent_mutex_);
       recent_.emplace_back(std::vector<double>(z, z + num_residuals()), e.achieved);
@@ -1041,8 +1053,11 @@ std::optional<std::vector<double>> rolling_pair(const FTireModel& model, double 
   return out;
 }
 
-// Every fitted target and validation figure with the model exactly as `file` (which has
-// internal data) loads it; appends to summary.targets, fitted first.
+// The mode name in a frequency target's key "<mkey><name>.frequency".
+std::string mode_name(const std::string& key, const std::string& mkey) {
+  return key.substr(mkey.size(), key.size() - mkey.size() - std::string(".frequency").size());
+}
+
 // A reported figure; fitted (in the square target set) when it has an acceptance tolerance.
 PreprocessTarget make_target(std::string key, std::string unit, double target, double achieved, double tol,
                              std::string note) {
@@ -1068,8 +1083,6 @@ bool report_from_solver(const Setup& setup, const PreprocessOptions& options,
                         const std::vector<Eigen::Vector4d>& damping, PreprocessSummary& summary) {
   if (options.reassess || options.validate || options.fit_rolling) return false;
   if (achieved.size() != setup.problems.size() || damping.size() != setup.problems.size()) return false;
-  const char* dnames[4] = {"in_plane_rotation", "in_plane_translation", "out_of_plane_translation",
-                           "out_of_plane_rotation"};
   std::vector<PreprocessTarget> fitted;
   const auto add = [&](std::string key, std::string unit, double target, double value, double tol,
                        std::string note) {
@@ -1088,11 +1101,11 @@ bool report_from_solver(const Setup& setup, const PreprocessOptions& options,
         continue;
       }
       add(t.key, "Hz", t.target, v[i], kFrequencyTolerance, std::string("fixes ") + unknown_name(t.unknown));
-      const std::string name = t.key.substr(mkey.size(), t.key.size() - mkey.size() - 10);
+      const std::string name = mode_name(t.key, mkey);
       for (const Mode& md : pp.modal->modes) {
         if (md.name != name) continue;
         int j = 0;
-        while (j < 4 && name != dnames[j]) ++j;
+        while (j < 4 && name != kDamperModes[j]) ++j;
         if (j == 4) return false;
         add(mkey + name + ".damping_ratio", "-", md.damping_ratio, damping[pi](j), kDampingTolerance,
             "projected modal damping");
@@ -1103,6 +1116,8 @@ bool report_from_solver(const Setup& setup, const PreprocessOptions& options,
   return true;
 }
 
+// Every fitted target and validation figure with the model exactly as `file` (which has
+// internal data) loads it; appends to summary.targets, fitted first.
 void assess(const TireDataFile& file, const std::string& label, const Setup& setup,
             const PreprocessOptions& options, PreprocessSummary& summary) {
   const std::unique_ptr<FTireModel> model = load_ftire_model(file, label);
@@ -1123,7 +1138,7 @@ void assess(const TireDataFile& file, const std::string& label, const Setup& set
       const BeltWaveMode* m = pick(modes, red, *t.mode);
       add(fitted, t.key, "Hz", t.target, m ? m->frequency_hz : nan, kFrequencyTolerance,
           std::string("fixes ") + unknown_name(t.unknown));
-      const std::string name = t.key.substr(mkey.size(), t.key.size() - mkey.size() - 10);
+      const std::string name = mode_name(t.key, mkey);
       for (const Mode& md : pp.modal->modes)
         if (md.name == name)
           add(fitted, mkey + name + ".damping_ratio", "-", md.damping_ratio,
@@ -1360,19 +1375,17 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
 
     // dampers: the projected damping ratios are linear in the four dampers (the modes do not
     // depend on them): zeta_i = sum_j A_ij c_j, A_ij = phi_i^H D_j phi_i / (2 omega_i)
-    const char* dnames[4] = {"in_plane_rotation", "in_plane_translation",
-                             "out_of_plane_translation", "out_of_plane_rotation"};
     Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
     Eigen::Vector4d zeta;
     for (int i = 0; i < 4; ++i)
       for (const Mode& md : pp.modal->modes)
-        if (md.name == dnames[i]) zeta(i) = md.damping_ratio;
+        if (md.name == kDamperModes[i]) zeta(i) = md.damping_ratio;
     for (int j = 0; j < 4; ++j) {
       Dampers unit;
       (j == 0 ? unit.tangential : j == 1 ? unit.radial : j == 2 ? unit.lateral : unit.torsion) = 1.0;
       const BeltModel bm(belt_at(fixed, x, unit, pp.pressure));
       for (int i = 0; i < 4; ++i) {
-        const ModeSelector sel = *selector_of(dnames[i]);
+        const ModeSelector sel = *selector_of(kDamperModes[i]);
         const BeltWaveReduction red = reduce_to_wave(bm, pp.pressure, sel.wave_number);
         const std::vector<BeltWaveMode> modes = belt_wave_modes(red);
         if (const BeltWaveMode* md = pick(modes, red, sel)) a(i, j) = md->damping_ratio;

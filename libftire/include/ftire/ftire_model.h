@@ -166,7 +166,6 @@ struct FTireStaticSummary {
   std::string message;
 };
 
-/// Quasi-static equilibrium of the belt at a fixed rim pose (rim at rest, Maxwell elements
 /// Buffers of solve_ftire_static that keep their memory, and the tangent's sparsity pattern,
 /// from one call to the next on the same model: a sequence of solves (a load case's steps,
 /// preprocessing's static targets) passes one, so that it does not allocate, fault in and
@@ -177,6 +176,7 @@ struct FTireStaticWorkspace {
   ContactResult contact;
 };
 
+/// Quasi-static equilibrium of the belt at a fixed rim pose (rim at rest, Maxwell elements
 /// relaxed, the spring-friction and tread shear elements incremental from `state`), pressure
 /// [Pa, gauge]. Newton with the analytic tangent of belt and contact and a backtracking line
 /// search on |r|. On success `state` becomes the equilibrium and `output` its forces.
