@@ -343,6 +343,39 @@ TEST(Preprocess, AWarmStartFromANearbySetNeedsFewerEvaluations) {
   EXPECT_EQ(again.evaluations, 1);  // the start check only
 }
 
+// A warm start gives each pressure its own start, so with two threads the two pressures are
+// solved at once. They must not see each other: the same internal data, iterations and
+// evaluations as one after the other, bit for bit (each pressure's solve is deterministic; only
+// the order of the work differs).
+TEST(Preprocess, AWarmStartSolvesBothPressuresAtOnceWithTheSameResult) {
+  const TireDataFile file = load_tire_data_file(std::string(FTIRE_SOURCE_DIR) + "/tests/data/ftire/model_205_55R16.yaml");
+  ASSERT_EQ(file.basic.static_data.size(), 2u);
+  PreprocessOptions o;
+  o.validate = false;
+  const PreprocessSummary cold = preprocess_tire_data(file, "cold", o);
+  ASSERT_TRUE(cold.ok()) << cold.FullReport();
+  // a start 3 % off radially and 5 % in bending: both pressures need iterations
+  o.warm_start = cold.internal;
+  for (InternalValue& v : o.warm_start) {
+    if (v.name == "belt_radial_stiffness_n_m2") v.values[0] *= 1.03;
+    if (v.name == "belt_in_plane_bending_stiffness_n_m2") v.values[0] *= 1.05;
+  }
+  o.warm_jacobians = cold.jacobians;
+  o.threads = 1;
+  const PreprocessSummary in_turn = preprocess_tire_data(file, "in turn", o);
+  ASSERT_TRUE(in_turn.ok()) << in_turn.FullReport();
+  o.threads = 2;
+  const PreprocessSummary at_once = preprocess_tire_data(file, "at once", o);
+  ASSERT_TRUE(at_once.ok()) << at_once.FullReport();
+  EXPECT_GT(in_turn.iterations, 0);
+  EXPECT_EQ(at_once.iterations, in_turn.iterations);
+  EXPECT_EQ(at_once.evaluations, in_turn.evaluations);
+  ASSERT_EQ(at_once.internal.size(), in_turn.internal.size());
+  for (std::size_t i = 0; i < at_once.internal.size(); ++i) EXPECT_EQ(at_once.internal[i], in_turn.internal[i]);
+  ASSERT_EQ(at_once.jacobians.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(at_once.jacobians[i], in_turn.jacobians[i]);
+}
+
 // PreprocessOptions::reassess = false (a fit's inner loop) reports the fitted targets from the
 // solver's own evaluation at each solution instead of evaluating them again with the model the
 // written internal data loads. That shortcut is sound only if both models are the same: the

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <iomanip>
 #include <limits>
@@ -1263,6 +1264,140 @@ void assess(const TireDataFile& file, const std::string& label, const Setup& set
     for (PreprocessTarget& t : *list) summary.targets.push_back(std::move(t));
 }
 
+// One pressure's solution.
+struct PressureSolution {
+  Point x{};
+  Dampers dampers;
+  Eigen::MatrixXd jacobian;  // the last Jacobian estimate (PreprocessSummary::jacobians)
+  int iterations = 0;
+  std::string message;  // how the solver missed its tolerance (empty: it did not)
+  std::optional<std::vector<double>> achieved;  // without options.reassess: the solver's values
+  Eigen::Vector4d damping = Eigen::Vector4d::Zero();  // the damping ratios the dampers give (A c)
+};
+
+// Solves one pressure: the static unknowns by Broyden, then Ceres' dogleg where that stalls
+// (the modal unknowns inside every evaluation), then the dampers from their linear system.
+// `pi` indexes options.warm_jacobians. pp.start is the start on entry and the solution after.
+PressureSolution solve_pressure(const Fixed& fixed, PressureProblem& pp, std::size_t pi,
+                                const PreprocessOptions& options, std::atomic<int>& evaluations,
+                                const SourceLocation& where) {
+  PressureSolution out;
+  std::string last_failure;
+  std::mutex failure_mutex;
+  auto* cost = new TargetCost(fixed, pp, options, evaluations, last_failure, failure_mutex);
+  const std::vector<int> su = cost->unknowns();
+  const int m = static_cast<int>(su.size());
+  // the modal unknowns at the start point first (also checks the start is usable)
+  if (!solve_modal(fixed, pp, pp.start, last_failure))
+    throw NumericalError("preprocessing at " + num(pp.pressure * 1e-5) + " bar: " + last_failure);
+  std::vector<double> z(static_cast<std::size_t>(m));
+  for (int k = 0; k < m; ++k)
+    z[static_cast<std::size_t>(k)] = to_solver(su[k], pp.start[static_cast<std::size_t>(su[k])]);
+  // a start that already meets every target (a warm start from the same data) needs no solve
+  std::vector<double> r0v(static_cast<std::size_t>(m));
+  const bool start_ok = m == 0 || cost->residuals(z.data(), r0v.data());
+  double r0n = 0.0;
+  for (double v : r0v) r0n += v * v;
+  const double keep = options.warm_start.empty() ? options.tolerance
+                                                 : std::max(options.tolerance, options.warm_tolerance);
+  const bool solve = !(start_ok && std::sqrt(r0n) <= keep);
+  ceres::Problem problem;
+  problem.AddResidualBlock(cost, nullptr, z.data());
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  // Powell's dogleg: a square system, so the Gauss-Newton step is the Newton step, kept
+  // inside a trust region of radius 1 on the log scale (a factor e) at the start
+  so.trust_region_strategy_type = ceres::DOGLEG;
+  so.minimizer_progress_to_stdout = false;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = 1e-8;  // a non-zero minimum (data outside the model family) ends here
+  so.gradient_tolerance = 1e-16;
+  so.parameter_tolerance = 1e-12;
+  so.initial_trust_region_radius = 1.0;
+  so.logging_type = ceres::SILENT;
+
+  ToleranceCallback stop(options.tolerance);
+  so.callbacks.push_back(&stop);
+  ceres::Solver::Summary cs;
+  if (solve) {
+    // Broyden first (few evaluations near the solution), Ceres' dogleg where it stalls
+    int bi = 0;
+    Eigen::MatrixXd jac;
+    if (start_ok && pi < options.warm_jacobians.size()) jac = options.warm_jacobians[pi];
+    const bool done = broyden_solve(*cost, z, r0v, options.tolerance, options.max_iterations, bi, jac);
+    out.jacobian = jac;
+    out.iterations += bi;
+    if (!done) {
+      ceres::Solve(so, &problem, &cs);
+      out.iterations += static_cast<int>(cs.iterations.size()) - 1;  // iteration 0 is the start
+    }
+  } else {
+    // kept for the next warm start, one entry per pressure
+    if (pi < options.warm_jacobians.size()) out.jacobian = options.warm_jacobians[pi];
+  }
+  std::string point_failure;
+  const std::optional<Point> xs = cost->point(z.data(), point_failure);
+  if (!xs)
+    throw NumericalError("preprocessing at " + num(pp.pressure * 1e-5) + " bar: " + point_failure);
+  const Point x = *xs;
+  pp.start = x;
+  out.x = x;
+  if (!options.reassess) out.achieved = cost->achieved_at(z);
+
+  // the solver's last residual (the frequencies hold exactly at every point); assess() below
+  // evaluates every target again with the written data
+  if (solve) {
+    double rn = 0.0;
+    for (double v : r0v) rn += v * v;
+    const double final_norm = !cs.iterations.empty() && cs.IsSolutionUsable() ? std::sqrt(2.0 * cs.final_cost)
+                                                                              : std::sqrt(rn);
+    if (!(final_norm <= options.tolerance)) {
+      std::ostringstream msg;
+      msg << "at " << num(pp.pressure * 1e-5) << " bar the solver ended at |r| = " << num(final_norm, 3);
+      if (!cs.message.empty()) msg << " with '" << cs.message << "'";
+      if (!last_failure.empty()) msg << "; last failed evaluation: " << last_failure;
+      out.message = msg.str();
+    }
+  }
+
+  // dampers: the projected damping ratios are linear in the four dampers (the modes do not
+  // depend on them): zeta_i = sum_j A_ij c_j, A_ij = phi_i^H D_j phi_i / (2 omega_i)
+  Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d zeta;
+  for (int i = 0; i < 4; ++i)
+    for (const Mode& md : pp.modal->modes)
+      if (md.name == kDamperModes[i]) zeta(i) = md.damping_ratio;
+  for (int j = 0; j < 4; ++j) {
+    Dampers unit;
+    (j == 0 ? unit.tangential : j == 1 ? unit.radial : j == 2 ? unit.lateral : unit.torsion) = 1.0;
+    const BeltModel bm(belt_at(fixed, x, unit, pp.pressure));
+    for (int i = 0; i < 4; ++i) {
+      const ModeSelector sel = *selector_of(kDamperModes[i]);
+      const BeltWaveReduction red = reduce_to_wave(bm, pp.pressure, sel.wave_number);
+      const std::vector<BeltWaveMode> modes = belt_wave_modes(red);
+      if (const BeltWaveMode* md = pick(modes, red, sel)) a(i, j) = md->damping_ratio;
+    }
+  }
+  const Eigen::Vector4d c = a.fullPivLu().solve(zeta);
+  for (int j = 0; j < 4; ++j)
+    if (!(c(j) >= 0.0)) {
+      const std::string mkey = "modal[" + std::to_string(pp.modal_index) + "].modes.";
+      throw InputError(where,
+                       mkey + "in_plane_rotation.damping_ratio, " + mkey +
+                           "in_plane_translation.damping_ratio, " + mkey +
+                           "out_of_plane_translation.damping_ratio, " + mkey +
+                           "out_of_plane_rotation.damping_ratio",
+                       "damping ratios that non-negative dampers produce",
+                       std::string("a negative ") +
+                           (j == 0 ? "tangential" : j == 1 ? "radial" : j == 2 ? "lateral" : "torsion-to-rim") +
+                           " damper (" + num(c(j)) + ")");
+    }
+  pp.dampers = {c(0), c(1), c(2), c(3)};
+  out.dampers = pp.dampers;
+  out.damping = a * c;
+  return out;
+}
+
 PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::string& label,
                                        const PreprocessOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
@@ -1276,138 +1411,54 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
   Fixed& fixed = setup.fixed;
   std::vector<PressureProblem>& problems = setup.problems;
 
-  // ---- solve each pressure (the second from the first's solution) ----
+  // ---- solve each pressure ----
   std::atomic<int> evaluations{0};
+  std::vector<PressureSolution> solutions(problems.size());
+  if (!options.warm_start.empty() && problems.size() > 1 && options.threads >= 2) {
+    // A warm start gives every pressure its own start, so the pressures are independent: they
+    // are solved at once, the threads shared out (the same results as one after the other: a
+    // fit's warm re-solve, whose Jacobians are known, is otherwise one evaluation after another).
+    PreprocessOptions each = options;
+    each.threads = std::max(1, options.threads / static_cast<int>(problems.size()));
+    std::vector<std::exception_ptr> errors(problems.size());
+    parallel_for(static_cast<int>(problems.size()), options.threads, [&](int pi) {
+      const auto i = static_cast<std::size_t>(pi);
+      try {
+        solutions[i] = solve_pressure(fixed, problems[i], i, each, evaluations, where);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+    for (const std::exception_ptr& e : errors)  // the first pressure's error, as in turn
+      if (e) std::rethrow_exception(e);
+  } else {
+    for (std::size_t pi = 0; pi < problems.size(); ++pi) {
+      PressureProblem& pp = problems[pi];
+      if (pi > 0 && options.warm_start.empty()) {
+        // start from the first pressure's solution (the ring estimates cover the modal unknowns)
+        const Point& prev = solutions[0].x;
+        for (int u : {kRadialProgression, kFrictionShare, kInPlaneBending, kSectionBending,
+                      kTorsionCoupling, kOutOfPlaneBending})
+          if (std::find(pp.active.begin(), pp.active.end(), u) != pp.active.end())
+            pp.start[static_cast<std::size_t>(u)] = prev[static_cast<std::size_t>(u)];
+      }
+      solutions[pi] = solve_pressure(fixed, pp, pi, options, evaluations, where);
+    }
+  }
   std::vector<Point> solved;
   std::vector<Dampers> dampers;
   // without options.reassess: every target's value at each pressure's solution, from the
   // solver's own evaluation there, and the four damping ratios the dampers give (A c)
   std::vector<std::optional<std::vector<double>>> solver_achieved;
   std::vector<Eigen::Vector4d> solver_damping;
-  for (std::size_t pi = 0; pi < problems.size(); ++pi) {
-    PressureProblem& pp = problems[pi];
-    if (pi > 0 && options.warm_start.empty()) {
-      // start from the first pressure's solution (the ring estimates cover the modal unknowns)
-      const Point& prev = solved[0];
-      for (int u : {kRadialProgression, kFrictionShare, kInPlaneBending, kSectionBending,
-                    kTorsionCoupling, kOutOfPlaneBending})
-        if (std::find(pp.active.begin(), pp.active.end(), u) != pp.active.end())
-          pp.start[static_cast<std::size_t>(u)] = prev[static_cast<std::size_t>(u)];
-    }
-    std::string last_failure;
-    std::mutex failure_mutex;
-    auto* cost = new TargetCost(fixed, pp, options, evaluations, last_failure, failure_mutex);
-    const std::vector<int> su = cost->unknowns();
-    const int m = static_cast<int>(su.size());
-    // the modal unknowns at the start point first (also checks the start is usable)
-    if (!solve_modal(fixed, pp, pp.start, last_failure))
-      throw NumericalError("preprocessing at " + num(pp.pressure * 1e-5) + " bar: " + last_failure);
-    std::vector<double> z(static_cast<std::size_t>(m));
-    for (int k = 0; k < m; ++k)
-      z[static_cast<std::size_t>(k)] = to_solver(su[k], pp.start[static_cast<std::size_t>(su[k])]);
-    // a start that already meets every target (a warm start from the same data) needs no solve
-    std::vector<double> r0v(static_cast<std::size_t>(m));
-    const bool start_ok = m == 0 || cost->residuals(z.data(), r0v.data());
-    double r0n = 0.0;
-    for (double v : r0v) r0n += v * v;
-    const double keep = options.warm_start.empty() ? options.tolerance
-                                                   : std::max(options.tolerance, options.warm_tolerance);
-    const bool solve = !(start_ok && std::sqrt(r0n) <= keep);
-    ceres::Problem problem;
-    problem.AddResidualBlock(cost, nullptr, z.data());
-    ceres::Solver::Options so;
-    so.linear_solver_type = ceres::DENSE_QR;
-    // Powell's dogleg: a square system, so the Gauss-Newton step is the Newton step, kept
-    // inside a trust region of radius 1 on the log scale (a factor e) at the start
-    so.trust_region_strategy_type = ceres::DOGLEG;
-    so.minimizer_progress_to_stdout = false;
-    so.max_num_iterations = options.max_iterations;
-    so.function_tolerance = 1e-8;  // a non-zero minimum (data outside the model family) ends here
-    so.gradient_tolerance = 1e-16;
-    so.parameter_tolerance = 1e-12;
-    so.initial_trust_region_radius = 1.0;
-    so.logging_type = ceres::SILENT;
-
-    ToleranceCallback stop(options.tolerance);
-    so.callbacks.push_back(&stop);
-    ceres::Solver::Summary cs;
-    if (solve) {
-      // Broyden first (few evaluations near the solution), Ceres' dogleg where it stalls
-      int bi = 0;
-      Eigen::MatrixXd jac;
-      if (start_ok && pi < options.warm_jacobians.size()) jac = options.warm_jacobians[pi];
-      const bool done = broyden_solve(*cost, z, r0v, options.tolerance, options.max_iterations, bi, jac);
-      summary.jacobians.push_back(jac);
-      summary.iterations += bi;
-      if (!done) {
-        ceres::Solve(so, &problem, &cs);
-        summary.iterations += static_cast<int>(cs.iterations.size()) - 1;  // iteration 0 is the start
-      }
-    } else {
-      // kept for the next warm start, one entry per pressure
-      summary.jacobians.push_back(pi < options.warm_jacobians.size() ? options.warm_jacobians[pi]
-                                                                     : Eigen::MatrixXd());
-    }
-    std::string point_failure;
-    const std::optional<Point> xs = cost->point(z.data(), point_failure);
-    if (!xs)
-      throw NumericalError("preprocessing at " + num(pp.pressure * 1e-5) + " bar: " + point_failure);
-    const Point x = *xs;
-    pp.start = x;
-    solved.push_back(x);
-    solver_achieved.push_back(options.reassess ? std::nullopt : cost->achieved_at(z));
-
-    // the solver's last residual (the frequencies hold exactly at every point); assess() below
-    // evaluates every target again with the written data
-    if (solve) {
-      double rn = 0.0;
-      for (double v : r0v) rn += v * v;
-      const double final_norm = !cs.iterations.empty() && cs.IsSolutionUsable() ? std::sqrt(2.0 * cs.final_cost)
-                                                                                : std::sqrt(rn);
-      if (!(final_norm <= options.tolerance) && summary.message.empty()) {
-        std::ostringstream msg;
-        msg << "at " << num(pp.pressure * 1e-5) << " bar the solver ended at |r| = " << num(final_norm, 3);
-        if (!cs.message.empty()) msg << " with '" << cs.message << "'";
-        if (!last_failure.empty()) msg << "; last failed evaluation: " << last_failure;
-        summary.message = msg.str();
-      }
-    }
-
-    // dampers: the projected damping ratios are linear in the four dampers (the modes do not
-    // depend on them): zeta_i = sum_j A_ij c_j, A_ij = phi_i^H D_j phi_i / (2 omega_i)
-    Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
-    Eigen::Vector4d zeta;
-    for (int i = 0; i < 4; ++i)
-      for (const Mode& md : pp.modal->modes)
-        if (md.name == kDamperModes[i]) zeta(i) = md.damping_ratio;
-    for (int j = 0; j < 4; ++j) {
-      Dampers unit;
-      (j == 0 ? unit.tangential : j == 1 ? unit.radial : j == 2 ? unit.lateral : unit.torsion) = 1.0;
-      const BeltModel bm(belt_at(fixed, x, unit, pp.pressure));
-      for (int i = 0; i < 4; ++i) {
-        const ModeSelector sel = *selector_of(kDamperModes[i]);
-        const BeltWaveReduction red = reduce_to_wave(bm, pp.pressure, sel.wave_number);
-        const std::vector<BeltWaveMode> modes = belt_wave_modes(red);
-        if (const BeltWaveMode* md = pick(modes, red, sel)) a(i, j) = md->damping_ratio;
-      }
-    }
-    const Eigen::Vector4d c = a.fullPivLu().solve(zeta);
-    for (int j = 0; j < 4; ++j)
-      if (!(c(j) >= 0.0)) {
-        const std::string mkey = "modal[" + std::to_string(pp.modal_index) + "].modes.";
-        throw InputError(where,
-                         mkey + "in_plane_rotation.damping_ratio, " + mkey +
-                             "in_plane_translation.damping_ratio, " + mkey +
-                             "out_of_plane_translation.damping_ratio, " + mkey +
-                             "out_of_plane_rotation.damping_ratio",
-                         "damping ratios that non-negative dampers produce",
-                         std::string("a negative ") +
-                             (j == 0 ? "tangential" : j == 1 ? "radial" : j == 2 ? "lateral" : "torsion-to-rim") +
-                             " damper (" + num(c(j)) + ")");
-      }
-    pp.dampers = {c(0), c(1), c(2), c(3)};
-    dampers.push_back(pp.dampers);
-    solver_damping.push_back(a * c);
+  for (PressureSolution& s : solutions) {
+    solved.push_back(s.x);
+    dampers.push_back(s.dampers);
+    solver_achieved.push_back(std::move(s.achieved));
+    solver_damping.push_back(s.damping);
+    summary.jacobians.push_back(std::move(s.jacobian));
+    summary.iterations += s.iterations;
+    if (summary.message.empty()) summary.message = s.message;
   }
 
   // ---- the pressure law through both pressures ----

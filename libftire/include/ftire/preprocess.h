@@ -45,7 +45,9 @@ struct PreprocessOptions {
   /// inside the acceptance tolerances 0.5 % frequencies, 1 % forces, 2 % damping ratios)
   double tolerance = 5e-4;
   int max_iterations = 40;  ///< Newton (and then dogleg) iterations per pressure, >= 1
-  int threads = 2;          ///< >= 1, parallel Jacobian columns
+  /// >= 1: parallel Jacobian columns; with a warm start also the pressures at once (each is
+  /// then independent of the other; the results are the same as one after the other)
+  int threads = 2;
   /// compute the validation figures (every other data item); a fit's inner loop skips them
   bool validate = true;
   /// fit the Maxwell elements (share of the radial spring and relaxation time) to the slowest and
