@@ -134,6 +134,51 @@ TEST(ContactKernel, NodeAboveTheRoadIsFree) {
   EXPECT_EQ(r.stiffness_n_m, Eigen::Matrix3d::Zero());
 }
 
+// The frozen bound is capped at the current normal force: F_b,eff = min(F_b, F_n). A sliding
+// node with F_b = 200 N raised out of the plane in steps of 1 um carries mu min(F_b, F_n), so
+// its friction force falls to 0 with F_n instead of dropping from mu F_b to 0 at lift-off (a
+// jump of 180 N that Newton cannot converge across: the camber-flat case stalled there). Each
+// step changes F_n by k_n 1 um = 1 N, so no step may change |f_t| by more than mu 1 N; the
+// force itself is exact to round-off. In the capped range K leaves out dF_b/dF_n (it stays
+// symmetric), so only its response to tangential motion is checked against central differences
+// (1e-6 of |K|, as in TangentMatchesFiniteDifferences).
+TEST(ContactKernel, AFrozenBoundAboveTheCurrentNormalForceIsCappedSoLiftOffIsContinuous) {
+  const ftire::FrictionLaw law(friction_table(1.0, {0.0}, {0.9}));
+  const ContactNodeParams par{1e6, 3e5, 1e-4};
+  const ContactFriction fr{FrictionModel::kCoulomb, &law, FrictionBound::kFrozen, 0.01};
+  const ContactPlane pl = tilted_plane();
+  ContactNodeHistory h;
+  h.anchor = pl.point;
+  h.friction_bound_n = 200.0;
+  const Eigen::Vector3d dir = (pl.t1 + 0.5 * pl.t2).normalized();
+  const Eigen::Vector3d slid = 2e-3 * dir;  // trial force 600 N: sliding throughout
+  double previous = -1.0, largest_change = 0.0;
+  for (int um = 300; um >= -2; --um) {
+    const ContactNodeResult r = contact_node(par, fr, pl, h, pl.point - 1e-6 * um * pl.normal + slid);
+    const double ft = (r.force_n - r.force_n.dot(pl.normal) * pl.normal).norm();
+    if (um > 0) {
+      ASSERT_TRUE(r.active) << um;
+      ASSERT_TRUE(r.sliding) << um;
+      EXPECT_NEAR(ft, 0.9 * std::min(200.0, r.normal_force_n), 1e-9) << um << " um";
+    } else if (um < 0) {  // (at 0 the gap is round-off)
+      EXPECT_FALSE(r.active) << um;
+      EXPECT_EQ(ft, 0.0);
+    }
+    if (previous >= 0.0) largest_change = std::max(largest_change, std::abs(ft - previous));
+    previous = ft;
+  }
+  EXPECT_LE(largest_change, 0.9 * 1.0 + 1e-9);
+  // the capped range: F_n = 100 N < F_b
+  const Eigen::Vector3d x = pl.point - 1e-4 * pl.normal + slid;
+  const ContactNodeResult r = contact_node(par, fr, pl, h, x);
+  ASSERT_NEAR(r.normal_force_n, 100.0, 1e-9);
+  const Eigen::Matrix3d k_fd = fd_stiffness(par, fr, pl, h, x, 1e-8);
+  for (const Eigen::Vector3d& t : {pl.t1, pl.t2})
+    EXPECT_LE((r.stiffness_n_m * t - k_fd * t).norm(), 1e-6 * r.stiffness_n_m.norm())
+        << "analytic\n" << r.stiffness_n_m << "\nfinite differences\n" << k_fd;
+  EXPECT_LE((r.stiffness_n_m - r.stiffness_n_m.transpose()).norm(), 1e-12 * r.stiffness_n_m.norm());
+}
+
 // A block pressed on the plane (F_n = 100 N) and pulled along t1 in steps of 1 um, each step
 // committed: the friction force is -k_t s (stick) until k_t s exceeds mu_adh F_n = 120 N, then
 // the block slides at mu_slide F_n = 90 N and stays sliding (kinetic friction below the

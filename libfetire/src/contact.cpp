@@ -44,7 +44,10 @@ ContactNodeResult contact_node(const ContactNodeParams& params, const ContactFri
   // the Coulomb limit at F_n or at the frozen bound F_b
   assert(friction.law && params.tangential_penalty_n_m > 0.0 && friction.pseudo_time_step_s > 0.0);
   const bool frozen = friction.bound == FrictionBound::kFrozen;
-  const double fb = frozen ? std::max(0.0, previous.friction_bound_n) : fn;
+  // frozen: F_b, but never above the current F_n, so that a node lifting off loses its friction
+  // continuously (an uncapped F_b dropped to 0 at F_n = 0: a jump of mu F_b in the residual that
+  // Newton cannot converge across); the cap's dF_b/dF_n is left out of K (see contact.h)
+  const double fb = frozen ? std::min(fn, std::max(0.0, previous.friction_bound_n)) : fn;
   Eigen::Matrix<double, 3, 2> E;
   E.col(0) = plane.t1;
   E.col(1) = plane.t2;

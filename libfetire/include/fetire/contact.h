@@ -41,7 +41,13 @@
 // converged solve, so df_t/dF_n = 0 and K is symmetric for sticking and sliding nodes alike
 // (sliding with constant mu: df_t/ds = -k_t mu F_b / |T| (I - e e^T)). A node touching down in
 // a step has no bound yet (F_b = 0) and is frictionless in the first solve; taking the current
-// F_n for it instead brings the stalls back (tried). The Uzawa loop then sets
+// F_n for it instead brings the stalls back (tried). The frozen bound is capped at the current
+// normal force, F_b,eff = min(F_b, F_n), so that a node lifting off loses its friction with its
+// normal force: uncapped, |f_t| = mu F_b held until F_n reached 0 and then dropped to 0, a jump
+// in the residual that Newton could not converge across (the camber-flat case of the default
+// design spent a third of its iterations and three cutbacks at such nodes). K leaves out the
+// cap's dF_b/dF_n (the unsymmetric block above, for the capped nodes only), so it stays
+// symmetric. The Uzawa loop then sets
 // F_b <- F_n with the multipliers and solves again until the friction force is within a stated
 // tolerance of the one the current F_n gives (ContactNodeResult::friction_bound_error_n).
 // The plane (p0, n, E) is data of the kernel: (1)-(2) are exact for it, and for a flat road it
@@ -90,7 +96,7 @@ enum class FrictionModel {
 /// Which normal force the Coulomb limit takes (see "Friction bound" above).
 enum class FrictionBound {
   kCurrent,  ///< F_n(x): exact, unsymmetric tangent for sliding nodes
-  kFrozen    ///< F_b of the history: symmetric tangent, made consistent by Uzawa updates
+  kFrozen    ///< min(F_b, F_n), F_b of the history: symmetric tangent, made consistent by Uzawa updates
 };
 
 /// Constant data of one contact node.
