@@ -636,3 +636,52 @@ TEST(FeStatic, ReusedFactorizationsLeaveTheForcesUnchanged) {
     std::printf("%s: %d factorizations exact, %d with reuse\n", to_string(c), factorizations[0], factorizations[1]);
   }
 }
+
+// static_load_cases_from_one_loading runs the vertical stage that lateral, longitudinal and
+// torsion share once and branches from its loaded state. Each branch must give what its own
+// run gives: the vertical steps identical (the same solves), the tangential steps within the
+// tolerance of ReusedFactorizationsLeaveTheForcesUnchanged (1e-5 relative), since only the
+// factorization CG starts from differs (the previous branch's instead of the vertical stage's).
+// A load-controlled loading, as fetire-calc runs it.
+TEST(FeStatic, TangentialCasesFromOneLoadingMatchTheirOwnRuns) {
+  const TireSetup& s = setup(kDefaultDesign, 48, 17);
+  StaticOptions loading;
+  loading.load_n = 3000.0;
+  loading.steps = 3;
+  const std::vector<TangentialBranch> branches{{StaticCase::kLateral, 0.002, 2},
+                                               {StaticCase::kLongitudinal, 0.002, 2},
+                                               {StaticCase::kTorsion, 0.01, 2}};
+  const std::vector<StaticSummary> shared = static_load_cases_from_one_loading(s.design, *s.model, s.inflated, loading, branches);
+  ASSERT_EQ(shared.size(), branches.size());
+  for (size_t i = 0; i < branches.size(); ++i) {
+    StaticOptions own = loading;
+    own.load_case = branches[i].load_case;
+    own.travel = branches[i].travel;
+    own.tangential_steps = branches[i].tangential_steps;
+    const StaticSummary alone = run_case(s, own).summary;
+    const std::string name = to_string(branches[i].load_case);
+    ASSERT_TRUE(alone.converged()) << alone.BriefReport();
+    ASSERT_TRUE(shared[i].converged()) << shared[i].BriefReport();
+    EXPECT_EQ(shared[i].load_case, branches[i].load_case);
+    ASSERT_EQ(shared[i].steps.size(), alone.steps.size()) << name;
+    for (size_t k = 0; k < alone.steps.size(); ++k) {
+      const StaticStepResult &a = alone.steps[k], &b = shared[i].steps[k];
+      EXPECT_EQ(b.tangential, a.tangential);
+      if (!a.tangential) {
+        EXPECT_EQ(b.force_n, a.force_n) << name << " vertical step " << k + 1;
+        EXPECT_EQ(b.deflection_m, a.deflection_m);
+      } else {
+        EXPECT_LE((b.force_n - a.force_n).norm(), 1e-5 * a.force_n.norm()) << name << " step " << k + 1;
+        EXPECT_LE((b.moment_nm - a.moment_nm).norm(), 1e-5 * a.moment_nm.norm() + 1e-6) << name << " step " << k + 1;
+        EXPECT_EQ(b.displacement_m, a.displacement_m);
+        EXPECT_EQ(b.rotation_rad, a.rotation_rad);
+      }
+    }
+  }
+  // a branch that is no tangential case is bad input for that branch alone
+  const std::vector<StaticSummary> bad = static_load_cases_from_one_loading(
+      s.design, *s.model, s.inflated, loading, {{StaticCase::kLateral, 0.001, 1}, {StaticCase::kFlat, 0.0, 1}});
+  ASSERT_EQ(bad.size(), 2u);
+  EXPECT_TRUE(bad[0].converged());
+  EXPECT_TRUE(bad[1].invalid_input);
+}

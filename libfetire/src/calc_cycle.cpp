@@ -202,32 +202,96 @@ CalcCycleSummary run_calc_cycle(const TireDesign& design, const FeModel& model, 
   std::mutex progress_mutex;
   int done = 0;
   const int total = static_cast<int>(sum.cases.size());
+  auto pressure_index = [&](const CalcCaseResult& r) {
+    return static_cast<size_t>(std::find(pressures.begin(), pressures.end(), r.pressure_pa) - pressures.begin());
+  };
+  auto report = [&](const CalcCaseResult& r) {
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    if (progress) progress(r, done, total);
+  };
+  auto not_inflated = [&](CalcCaseResult& r) {
+    const size_t k = pressure_index(r);
+    if (sum.inflations[k].summary.converged()) return false;
+    r.message = r.name + " at " + bar_text(r.pressure_pa) + ": not run, the inflation failed: " +
+                sum.inflations[k].summary.message;
+    return true;
+  };
+  auto take_static = [&](CalcCaseResult& r) {
+    r.converged = r.static_summary.converged();
+    r.invalid_input = r.static_summary.invalid_input;
+    if (!r.converged) r.message = "at " + bar_text(r.pressure_pa) + ": " + r.static_summary.message;
+  };
   std::vector<std::function<void()>> tasks;
-  for (size_t i = 0; i < sum.cases.size(); ++i)
+  // lateral, longitudinal and torsion at one pressure load the tire alike (flat road, high
+  // friction, the nominal load): one task runs that vertical stage once and branches from it
+  // (static_load_cases_from_one_loading). These tasks are the longest, so they go first.
+  std::vector<bool> grouped(sum.cases.size(), false);
+  for (size_t k = 0; k < pressures.size(); ++k) {
+    std::vector<size_t> members;
+    for (size_t i = 0; i < sum.cases.size(); ++i)
+      if (!sum.cases[i].modal && sum.cases[i].pressure_pa == pressures[k] &&
+          is_tangential_case(sum.cases[i].static_options.load_case))
+        members.push_back(i);
+    if (members.empty()) continue;
+    for (size_t i : members) grouped[i] = true;
+    tasks.push_back([&, members]() {
+      const auto t = std::chrono::steady_clock::now();
+      CalcCaseResult& first = sum.cases[members.front()];
+      bool ran = !not_inflated(first);
+      if (!ran)
+        for (size_t i : members) sum.cases[i].message = first.message;
+      if (ran) {
+        std::vector<TangentialBranch> branches;
+        for (size_t i : members) {
+          const StaticOptions& so = sum.cases[i].static_options;
+          branches.push_back({so.load_case, so.travel, so.tangential_steps});
+        }
+        try {
+          const std::vector<StaticSummary> out = static_load_cases_from_one_loading(
+              design, model, states[pressure_index(first)], first.static_options, branches);
+          for (size_t j = 0; j < members.size(); ++j) {
+            CalcCaseResult& r = sum.cases[members[j]];
+            r.ran = true;
+            r.static_summary = out[j];
+            take_static(r);
+          }
+        } catch (const std::exception& e) {
+          for (size_t i : members) {
+            CalcCaseResult& r = sum.cases[i];
+            r.ran = true;
+            r.converged = false;
+            r.message = r.name + " at " + bar_text(r.pressure_pa) + ": " + e.what();
+          }
+        }
+      }
+      // each case's time: the shared vertical stage and its own tangential stage
+      for (size_t i : members) {
+        CalcCaseResult& r = sum.cases[i];
+        r.wall_time_s = r.ran ? r.static_summary.solve_time_s : seconds_since(t);
+        report(r);
+      }
+    });
+  }
+  for (size_t i = 0; i < sum.cases.size(); ++i) {
+    if (grouped[i]) continue;
     tasks.push_back([&, i]() {
       CalcCaseResult& r = sum.cases[i];
-      const size_t k = static_cast<size_t>(std::find(pressures.begin(), pressures.end(), r.pressure_pa) -
-                                           pressures.begin());
       const auto t = std::chrono::steady_clock::now();
-      if (!sum.inflations[k].summary.converged()) {
-        r.message = r.name + " at " + bar_text(r.pressure_pa) + ": not run, the inflation failed: " +
-                    sum.inflations[k].summary.message;
-      } else {
+      if (!not_inflated(r)) {
         r.ran = true;
         try {
           if (r.modal) {
             ModalAnalysisOptions ma;
             ma.modes = options.modes;
-            r.modal_result = modal_analysis(model, states[k], ma);
+            r.modal_result = modal_analysis(model, states[pressure_index(r)], ma);
             for (auto& m : r.modal_result.modes) m.shape.resize(0);  // the file needs none
             r.converged = r.modal_result.converged();
             if (!r.converged)
               r.message = "modal at " + bar_text(r.pressure_pa) + ": " + r.modal_result.message;
           } else {
-            r.static_summary = static_load_case(design, model, states[k], r.static_options);
-            r.converged = r.static_summary.converged();
-            r.invalid_input = r.static_summary.invalid_input;
-            if (!r.converged) r.message = "at " + bar_text(r.pressure_pa) + ": " + r.static_summary.message;
+            r.static_summary = static_load_case(design, model, states[pressure_index(r)], r.static_options);
+            take_static(r);
           }
         } catch (const std::exception& e) {
           r.converged = false;
@@ -235,10 +299,9 @@ CalcCycleSummary run_calc_cycle(const TireDesign& design, const FeModel& model, 
         }
       }
       r.wall_time_s = seconds_since(t);
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (progress) progress(r, done, total);
+      report(r);
     });
+  }
   run_pool(tasks, options.threads);
 
   // 3. the verdict: the first failure in case order (bad input before numerics)

@@ -162,6 +162,10 @@ struct RoadPosition {
 };
 
 // a converged state on the path: what a step starts from and what a cutback returns to
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 struct PathState {
   Eigen::VectorXd u;
   RoadContact contact;
@@ -183,11 +187,17 @@ class LoadCaseRunner {
  public:
   LoadCaseRunner(const TireDesign& design, const FeModel& model, const InflatedState& inflated,
                  const StaticOptions& options, const StaticStepObserver& observer, StaticSummary& summary)
-      : design_(design), model_(model), inflated_(inflated), options_(options), observer_(observer), s_(summary) {}
+      : design_(design), model_(model), inflated_(inflated), options_(options), observer_(observer), s_(&summary) {}
 
   void run();
+  // the tangential branches of one loading (static_load_cases_from_one_loading): the vertical
+  // stage once, with options_, then each branch from a copy of the loaded state into out[i]
+  void run_branches(const std::vector<TangentialBranch>& branches, std::vector<StaticSummary>& out);
 
  private:
+  // checks, the road and the contact, the approach and the vertical stage into *s_; the loaded
+  // state, or nothing when the case ended there (s_ says why)
+  std::optional<PathState> load();
   RoadPose pose_at(const RoadPosition& at) const;
   // one Newton solve with Uzawa updates from `from` to the road position `to`, starting at
   // u_start; on success `out` holds the new (uncommitted) state. `message` says why it failed.
@@ -200,9 +210,9 @@ class LoadCaseRunner {
                           StaticStepState* out_state);
   void fail(Termination t, int step, const std::string& stage, const std::string& why);
   void invalid(const std::string& why) {
-    s_.termination = Termination::kFailure;
-    s_.invalid_input = true;
-    s_.message = std::string(to_string(options_.load_case)) + ": " + why;
+    s_->termination = Termination::kFailure;
+    s_->invalid_input = true;
+    s_->message = std::string(to_string(options_.load_case)) + ": " + why;
   }
   bool vertical_stage(PathState& state);
   bool tangential_stage(PathState& state);
@@ -210,9 +220,9 @@ class LoadCaseRunner {
   const TireDesign& design_;
   const FeModel& model_;
   const InflatedState& inflated_;
-  const StaticOptions& options_;
+  StaticOptions options_;  // a copy: run_branches() sets each branch's case
   const StaticStepObserver& observer_;
-  StaticSummary& s_;
+  StaticSummary* s_;
 
   std::unique_ptr<ftire::Road> road_;
   ContactOptions contact_options_;
@@ -245,9 +255,9 @@ bool LoadCaseRunner::solve(const PathState& from, const RoadPosition& to, const 
   for (int aug = 0;; ++aug) {
     NewtonSummary ns = solve_newton(system, out.u, options_.newton, solver_);
     stats.newton_iterations += static_cast<int>(ns.iterations.size());
-    s_.newton_iterations += static_cast<int>(ns.iterations.size());
-    s_.factorizations += ns.factorizations;
-    s_.cg_iterations += ns.cg_iterations;
+    s_->newton_iterations += static_cast<int>(ns.iterations.size());
+    s_->factorizations += ns.factorizations;
+    s_->cg_iterations += ns.cg_iterations;
     if (!ns.converged()) {
       message = ns.BriefReport();
       return false;
@@ -406,18 +416,18 @@ StaticStepResult LoadCaseRunner::record(const PathState& state, int index, bool 
 }
 
 void LoadCaseRunner::fail(Termination t, int step, const std::string& stage, const std::string& why) {
-  s_.termination = t;
-  s_.failed_step = step;
-  s_.message = std::string(to_string(options_.load_case)) + ", " + stage + " step " + std::to_string(step) + ": " + why;
+  s_->termination = t;
+  s_->failed_step = step;
+  s_->message = std::string(to_string(options_.load_case)) + ", " + stage + " step " + std::to_string(step) + ": " + why;
 }
 
 bool LoadCaseRunner::vertical_stage(PathState& state) {
   const int n = options_.steps;
-  const double d_max = s_.max_deflection_m;
+  const double d_max = s_->max_deflection_m;
   auto emit = [&](int k, const StepStats& st) {
     StaticStepState ss;
-    s_.steps.push_back(record(state, k, false, st, observer_ ? &ss : nullptr));
-    if (observer_) observer_(s_.steps.back(), ss);
+    s_->steps.push_back(record(state, k, false, st, observer_ ? &ss : nullptr));
+    if (observer_) observer_(s_->steps.back(), ss);
   };
   std::string why;
   if (options_.deflection_m) {
@@ -427,7 +437,7 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
       std::snprintf(buf, sizeof buf,
                     "deflection %.4g mm is past the rim flange: the road reaches the flange at %.4g mm (inflated "
                     "free distance %.4g mm, flange top at %.4g mm from the wheel centre)",
-                    1e3 * d_final, 1e3 * d_max, 1e3 * s_.free_radius_m, 1e3 * (s_.free_radius_m - d_max));
+                    1e3 * d_final, 1e3 * d_max, 1e3 * s_->free_radius_m, 1e3 * (s_->free_radius_m - d_max));
       invalid(buf);
       return false;
     }
@@ -571,25 +581,23 @@ bool LoadCaseRunner::tangential_stage(PathState& state) {
       return false;
     }
     StaticStepState ss;
-    s_.steps.push_back(record(state, k, true, st, observer_ ? &ss : nullptr));
-    if (observer_) observer_(s_.steps.back(), ss);
+    s_->steps.push_back(record(state, k, true, st, observer_ ? &ss : nullptr));
+    if (observer_) observer_(s_->steps.back(), ss);
   }
   return true;
 }
 
-void LoadCaseRunner::run() {
-  const auto t0 = std::chrono::steady_clock::now();
-  s_.load_case = options_.load_case;
-  s_.gas_kappa = inflated_.gas.kappa(kStaticGas);
-  auto done = [&]() { s_.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+std::optional<PathState> LoadCaseRunner::load() {
+  s_->load_case = options_.load_case;
+  s_->gas_kappa = inflated_.gas.kappa(kStaticGas);
   if (std::string e = options_.Validate(); !e.empty()) {
     invalid("invalid options: " + e);
-    return done();
+    return std::nullopt;
   }
   if (inflated_.u.size() != model_.dof() || !(inflated_.gas.gas_amount_j_k > 0.0)) {
-    s_.termination = Termination::kFailure;
-    s_.message = "the inflated state does not belong to the model (inflate() it first)";
-    return done();
+    s_->termination = Termination::kFailure;
+    s_->message = "the inflated state does not belong to the model (inflate() it first)";
+    return std::nullopt;
   }
   camber_ = is_camber_case(options_.load_case) ? options_.camber_rad : 0.0;
 
@@ -614,17 +622,17 @@ void LoadCaseRunner::run() {
     free_distance_ = std::max(free_distance_, -n0.dot(x_infl.segment<3>(3 * k)));
   if (model_.node_count() == model_.shell_node_count()) {
     invalid("the mesh has no tread nodes to touch the road");
-    return done();
+    return std::nullopt;
   }
-  s_.free_radius_m = free_distance_;
+  s_->free_radius_m = free_distance_;
   // the rim flange: the circle r_f = bead seat / 2 + flange height at y = +-width / 2, whose
   // lowest point along -n lies at r_f cos(gamma) + |sin(gamma)| width / 2 from the wheel centre
   const double r_flange = 0.5 * design_.rim.bead_seat_diameter_m + design_.rim.flange_height_m;
   const double flange_distance = r_flange * std::cos(camber_) + std::abs(std::sin(camber_)) * 0.5 * design_.rim.width_m;
-  s_.max_deflection_m = free_distance_ - flange_distance;
-  if (!(s_.max_deflection_m > 0.0)) {
+  s_->max_deflection_m = free_distance_ - flange_distance;
+  if (!(s_->max_deflection_m > 0.0)) {
     invalid("the inflated tread does not stand out of the rim flange");
-    return done();
+    return std::nullopt;
   }
 
   // a cleat narrower than the tread-node spacing falls between the nodes (contact is node to
@@ -648,7 +656,7 @@ void LoadCaseRunner::run() {
                     "line; refine the mesh (n_circ, n_mer or circumferential grading)",
                     1e3 * c.cleat.width, 1e3 * nearest);
       invalid(buf);
-      return done();
+      return std::nullopt;
     }
   }
 
@@ -669,10 +677,52 @@ void LoadCaseRunner::run() {
   state.contact.set_pose(pose_at(state.at));
   state.contact.evaluate(x_infl, false, state.contact_eval);
   state.contact.commit(x_infl, state.contact_eval);
-  if (!vertical_stage(state)) return done();
-  if (is_tangential_case(options_.load_case) && !tangential_stage(state)) return done();
-  s_.termination = Termination::kConverged;
-  done();
+  if (!vertical_stage(state)) return std::nullopt;
+  return state;
+}
+
+void LoadCaseRunner::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<PathState> state = load();
+  if (state && (!is_tangential_case(options_.load_case) || tangential_stage(*state)))
+    s_->termination = Termination::kConverged;
+  s_->solve_time_s = seconds_since(t0);
+}
+
+void LoadCaseRunner::run_branches(const std::vector<TangentialBranch>& branches, std::vector<StaticSummary>& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.assign(branches.size(), StaticSummary{});
+  if (branches.empty()) return;
+  StaticSummary loaded_summary;
+  s_ = &loaded_summary;
+  options_.load_case = branches.front().load_case;
+  std::optional<PathState> loaded;
+  if (is_tangential_case(options_.load_case)) loaded = load();
+  else invalid("a branch of a shared loading must be lateral, longitudinal or torsion");
+  const double t_loading = seconds_since(t0);
+  for (std::size_t i = 0; i < branches.size(); ++i) {
+    const auto ti = std::chrono::steady_clock::now();
+    const TangentialBranch& b = branches[i];
+    StaticSummary& s = out[i];
+    s = loaded_summary;
+    s.load_case = b.load_case;
+    s_ = &s;
+    options_.load_case = b.load_case;
+    options_.travel = b.travel;
+    options_.tangential_steps = b.tangential_steps;
+    if (!loaded) {
+      // the shared stage failed: every branch says so (the message names the first case)
+      if (i > 0) s.message = std::string(to_string(b.load_case)) + ": the shared vertical stage failed: " + s.message;
+    } else if (!is_tangential_case(b.load_case)) {
+      invalid("a branch of a shared loading must be lateral, longitudinal or torsion");
+    } else if (std::string e = options_.Validate(); !e.empty()) {
+      invalid("invalid options: " + e);
+    } else {
+      PathState state = *loaded;
+      if (tangential_stage(state)) s.termination = Termination::kConverged;
+    }
+    s.solve_time_s = t_loading + seconds_since(ti);
+  }
 }
 
 }  // namespace
@@ -682,6 +732,15 @@ StaticSummary static_load_case(const TireDesign& design, const FeModel& model, c
   StaticSummary s;
   LoadCaseRunner(design, model, inflated, options, observer, s).run();
   return s;
+}
+
+std::vector<StaticSummary> static_load_cases_from_one_loading(const TireDesign& design, const FeModel& model,
+                                                              const InflatedState& inflated, const StaticOptions& loading,
+                                                              const std::vector<TangentialBranch>& branches) {
+  std::vector<StaticSummary> out;
+  StaticSummary unused;
+  LoadCaseRunner(design, model, inflated, loading, {}, unused).run_branches(branches, out);
+  return out;
 }
 
 StaticSummary static_analysis(const TireDesign& design, const FeModel& model, const StaticOptions& options,

@@ -189,6 +189,26 @@ using StaticStepObserver = std::function<void(const StaticStepResult&, const Sta
 StaticSummary static_load_case(const TireDesign& design, const FeModel& model, const InflatedState& inflated,
                                const StaticOptions& options, const StaticStepObserver& observer = {});
 
+/// One tangential stage that continues a shared loading (static_load_cases_from_one_loading).
+struct TangentialBranch {
+  StaticCase load_case = StaticCase::kLateral;  ///< lateral, longitudinal or torsion
+  double travel = 0.0;        ///< as StaticOptions::travel [m] or [rad]
+  int tangential_steps = 10;  ///< as StaticOptions::tangential_steps [-]
+};
+
+/// Lateral, longitudinal and torsion load the tire the same way before their tangential stages
+/// (flat road, no camber, high friction in both stages). This runs that vertical stage once,
+/// with `loading` (whose load_case, travel and tangential_steps each branch replaces), and each
+/// branch's tangential stage from a copy of the loaded state. Each summary is the one
+/// static_load_case gives for its case, vertical steps, iteration counts and the shared stage's
+/// time included, except for where the linear solver starts: the factorization that CG reuses
+/// (NewtonOptions::reuse_factorization) comes from the branch before, which moves the forces by
+/// far less than their tolerances (tested). No observer; if the shared stage fails, every branch
+/// reports that.
+std::vector<StaticSummary> static_load_cases_from_one_loading(const TireDesign& design, const FeModel& model,
+                                                              const InflatedState& inflated, const StaticOptions& loading,
+                                                              const std::vector<TangentialBranch>& branches);
+
 /// Inflates (options.inflation) and runs the load case.
 StaticSummary static_analysis(const TireDesign& design, const FeModel& model, const StaticOptions& options,
                               const StaticStepObserver& observer = {});
