@@ -951,10 +951,14 @@ int run_calc(const ftire::app::CommonOptions& common, const DesignOptions& o, co
   if (pre && !pre->ok()) {
     std::ostringstream m;
     m << "run: the FTire model does not reproduce the FETire data (preprocessing: " << pre->message << "):";
-    for (const ftire::PreprocessTarget& t : pre->targets)
-      if (t.fitted && !(std::abs(t.relative_error) <= t.tolerance))
-        m << "\n  " << t.key << ": FETire " << format_display(t.target, 6) << " " << t.unit << ", FTire "
-          << format_display(t.achieved, 6) << " (" << fixed(100.0 * t.relative_error, 3) << " %)";
+    for (const ftire::PreprocessTarget& t : pre->targets) {
+      if (!t.fitted || std::abs(t.relative_error) <= t.tolerance) continue;
+      m << "\n  " << t.key << ": FETire " << format_display(t.target, 6) << " " << t.unit << ", FTire ";
+      if (std::isfinite(t.achieved))  // else the reassessment's static path failed: its note says why
+        m << format_display(t.achieved, 6) << " (" << fixed(100.0 * t.relative_error, 3) << " %)";
+      else
+        m << t.note;
+    }
     m << "\nthe data file holds the basic data; the report lists every figure";
     throw ftire::NumericalError(m.str());
   }

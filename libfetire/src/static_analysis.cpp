@@ -456,8 +456,13 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
 
   // load control: each step goes a share of the way to the current estimate of the final
   // deflection, re-estimated by the secant of F_z(d); the last step iterates the secant until
-  // |F_z - F| <= load_tolerance F, every trial from the state of step n - 1 (the same committed
-  // friction history, so the result does not depend on the trials)
+  // |F_z - F| <= load_tolerance F. Every trial loads monotonically: it goes on from the deepest
+  // trial so far that stayed below F if that lies above it, else from step n - 1, so no trial
+  // unloads the tire and the friction history is that of a monotone path (an unloading would
+  // leave its hysteresis in the result: 0.5 % in the deflection of a cleat case, measured).
+  // Restarting every trial from step n - 1 made each a full step of several millimetres, and at
+  // mu = 3 (the tangential cases) those solves fell into a 4-cycle of Newton iterates and
+  // cutbacks: 450-750 iterations for the last step of the default design at 2 bar.
   const double f_target = *options_.load_n;
   auto secant = [&](double d0, double f0, double d1, double f1) {
     const double slope = (f1 - f0) / (d1 - d0);
@@ -499,20 +504,23 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
   }
   StepStats st;
   const PathState before = state;
-  double db = d_prev, fb = f_prev, da = std::min(d_est, d_max), fa = 0.0;
+  // the first trial stops 10 % of the step short of the secant's estimate (on a stiffening curve
+  // the secant through the last two steps overshoots), so that the next goes on from it: at
+  // mu = 3 the last step of the default design then takes 13-26 Newton iterations, against
+  // 230 with cutbacks when the first trial overshot and the second started again from step n - 1
+  constexpr double kFirstTrialShortfall = 0.1;
+  double db = d_prev, fb = f_prev, fa = 0.0;
+  double da = std::min(d_est - kFirstTrialShortfall * (d_est - d_prev), d_max);
   // the trial nearest to the target, and the bracket d_lo < d_hi with F_z(d_lo) < F < F_z(d_hi)
   // once the trials have found one
   std::optional<PathState> best;
   double best_error = std::numeric_limits<double>::infinity();
   double d_lo = -1.0, f_lo = 0.0, d_hi = -1.0, f_hi = 0.0;
+  // the state of the trial at d_lo: later trials deeper than it go on from there
+  std::optional<PathState> lo_state;
   const double d_resolution = 0.1 * options_.contact.penetration_tolerance_m;
   for (int it = 0;; ++it) {
-    PathState trial = before;
-    if (it > 0) {
-      // predict from the last trial
-      trial.du_last = state.u - before.u;
-      trial.dparam_last = state.at.d - before.at.d;
-    }
+    PathState trial = lo_state && lo_state->at.d < da ? *lo_state : before;
     RoadPosition to = before.at;
     to.d = da;
     if (!advance(trial, to, false, st, why)) {
@@ -528,7 +536,10 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
       best_error = std::abs(fa - f_target);
       best = state;
     }
-    if (fa < f_target && (d_lo < 0.0 || da > d_lo)) d_lo = da, f_lo = fa;
+    if (fa < f_target && (d_lo < 0.0 || da > d_lo)) {
+      d_lo = da, f_lo = fa;
+      lo_state = state;
+    }
     if (fa > f_target && (d_hi < 0.0 || da < d_hi)) d_hi = da, f_hi = fa;
     const bool bracketed = d_lo >= 0.0 && d_hi >= 0.0 && d_lo < d_hi;
     if (bracketed && d_hi - d_lo <= d_resolution) {

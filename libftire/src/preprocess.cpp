@@ -1175,7 +1175,8 @@ void assess(const TireDataFile& file, const std::string& label, const Setup& set
           if (!t.mode && t.run >= 0 && &pp.runs[static_cast<std::size_t>(t.run)] == &run && t.index == i) {
             is_fit = true;
             add(fitted, t.key, "N", t.target, f ? (*f)[static_cast<std::size_t>(i)] : nan,
-                kForceTolerance, t.note + ", fixes " + unknown_name(t.unknown));
+                kForceTolerance,
+                f ? t.note + ", fixes " + unknown_name(t.unknown) : "not computed: " + failure);
           }
         if (!is_fit)
           add(validation, run.key + ".fz[" + std::to_string(i) + "]", "N",
