@@ -480,7 +480,7 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
   };
   // a first guess for the final deflection: a quarter of the flange clearance
   double d_est = 0.25 * d_max;
-  double d_prev = 0.0, f_prev = 0.0;
+  double d_prev = 0.0, f_prev = 0.0, step_prev = 0.0;  // step_prev: the last step's length
   for (int k = 1; k < n; ++k) {
     StepStats st;
     RoadPosition to = state.at;
@@ -498,6 +498,7 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
     // overshot: creep on and let the last step come back
     if (!(d_est > state.at.d)) d_est = state.at.d * (1.0 + 1.0 / (n - k));
     d_est = std::min(d_est, d_max);
+    step_prev = state.at.d - d_prev;
     d_prev = state.at.d;
     f_prev = fz;
     emit(k, st);
@@ -505,12 +506,14 @@ bool LoadCaseRunner::vertical_stage(PathState& state) {
   StepStats st;
   const PathState before = state;
   // the first trial stops 10 % of the step short of the secant's estimate (on a stiffening curve
-  // the secant through the last two steps overshoots), so that the next goes on from it: at
-  // mu = 3 the last step of the default design then takes 13-26 Newton iterations, against
-  // 230 with cutbacks when the first trial overshot and the second started again from step n - 1
+  // the secant through the last two steps overshoots), and goes at most as far as the step
+  // before, so that the next trials can go on from it: where the curve stiffens sharply (a cleat
+  // along the tread at 1.8 bar, whose flanks reach the road in the last step) the estimate was
+  // twice the step before, and that one trial took 700 Newton iterations and 3 cutbacks
   constexpr double kFirstTrialShortfall = 0.1;
   double db = d_prev, fb = f_prev, fa = 0.0;
   double da = std::min(d_est - kFirstTrialShortfall * (d_est - d_prev), d_max);
+  if (step_prev > 0.0) da = std::min(da, d_prev + step_prev);
   // the trial nearest to the target, and the bracket d_lo < d_hi with F_z(d_lo) < F < F_z(d_hi)
   // once the trials have found one
   std::optional<PathState> best;
