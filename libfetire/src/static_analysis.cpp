@@ -161,11 +161,11 @@ struct RoadPosition {
   double d = 0.0, s = 0.0, psi = 0.0;
 };
 
-// a converged state on the path: what a step starts from and what a cutback returns to
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// a converged state on the path: what a step starts from and what a cutback returns to
 struct PathState {
   Eigen::VectorXd u;
   RoadContact contact;
