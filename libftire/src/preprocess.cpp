@@ -296,8 +296,11 @@ class WorkspacePool {
   std::vector<std::unique_ptr<FTireStaticWorkspace>> free_;
 };
 
+// `threads` > 1 runs the static paths of the evaluation at once (each with its own workspace;
+// the model is only read), with the same results as one after another.
 Evaluation evaluate(const Fixed& fixed, const PressureProblem& pp, const Point& x,
-                    double max_step, bool with_static = true, WorkspacePool* pool = nullptr) {
+                    double max_step, bool with_static = true, WorkspacePool* pool = nullptr,
+                    int threads = 1) {
   Evaluation e;
   e.achieved.assign(pp.targets.size(), 0.0);
   try {
@@ -315,9 +318,25 @@ Evaluation evaluate(const Fixed& fixed, const PressureProblem& pp, const Point& 
     std::vector<BeltWaveReduction> red;
     std::vector<std::vector<BeltWaveMode>> modes;
     std::vector<std::optional<std::vector<double>>> forces(pp.runs.size());
-    // shared by the runs of this evaluation (and, from the pool, with earlier evaluations)
-    const WorkspacePool::Lease lease(pool);
-    FTireStaticWorkspace& workspace = *lease;
+    if (with_static) {
+      // the runs the targets need, in target order (so that a failure names the first, as in turn)
+      std::vector<int> needed;
+      for (const FitTarget& t : pp.targets)
+        if (!t.mode && std::find(needed.begin(), needed.end(), t.run) == needed.end()) needed.push_back(t.run);
+      std::vector<std::string> failures(needed.size());
+      parallel_for(static_cast<int>(needed.size()), threads, [&](int k) {
+        const StaticRun& run = pp.runs[static_cast<std::size_t>(needed[static_cast<std::size_t>(k)])];
+        // a workspace of the pool's (from earlier evaluations) for as long as this run lasts
+        const WorkspacePool::Lease lease(pool);
+        forces[static_cast<std::size_t>(needed[static_cast<std::size_t>(k)])] =
+            run_static(*tire, run, pp.pressure, run.fit_upto, max_step, failures[static_cast<std::size_t>(k)], &*lease);
+      });
+      for (std::size_t k = 0; k < needed.size(); ++k)
+        if (!forces[static_cast<std::size_t>(needed[k])]) {
+          e.failure = failures[k];
+          return e;
+        }
+    }
     for (std::size_t i = 0; i < pp.targets.size(); ++i) {
       const FitTarget& t = pp.targets[i];
       if (t.mode) {
@@ -333,13 +352,7 @@ Evaluation evaluate(const Fixed& fixed, const PressureProblem& pp, const Point& 
         }
         e.achieved[i] = m->frequency_hz;
       } else if (with_static) {
-        auto& f = forces[static_cast<std::size_t>(t.run)];
-        if (!f) {
-          const StaticRun& run = pp.runs[static_cast<std::size_t>(t.run)];
-          f = run_static(*tire, run, pp.pressure, run.fit_upto, max_step, e.failure, &workspace);
-          if (!f) return e;
-        }
-        e.achieved[i] = (*f)[static_cast<std::size_t>(t.index)];
+        e.achieved[i] = (*forces[static_cast<std::size_t>(t.run)])[static_cast<std::size_t>(t.index)];
       }
     }
     e.ok = true;
@@ -447,11 +460,13 @@ class TargetCost final : public ceres::CostFunction {
     return x;
   }
 
-  bool residuals(const double* z, double* r) const {
+  /// `threads`: for the static paths of this one evaluation (0: options.threads; the parallel
+  /// Jacobian columns pass 1)
+  bool residuals(const double* z, double* r, int threads = 0) const {
     std::string failure;
     const std::optional<Point> x = point(z, failure);
     Evaluation e;
-    if (x) e = evaluate(fixed_, pp_, *x, options_.max_static_step, true, &pool_);
+    if (x) e = evaluate(fixed_, pp_, *x, options_.max_static_step, true, &pool_, threads > 0 ? threads : options_.threads);
     else e.failure = failure;
     ++evaluations_;
     if (!e.ok) {
@@ -487,13 +502,13 @@ class TargetCost final : public ceres::CostFunction {
       std::vector<double> zk(z, z + m);
       auto& col = cols[static_cast<std::size_t>(k)];
       if (k == 0) {
-        ok[0] = residuals(zk.data(), col.data());
+        ok[0] = residuals(zk.data(), col.data(), 1);
         return;
       }
       // forward, or backward where the forward point fails (a static path that stalls)
       for (double hk : {h, -h}) {
         zk[static_cast<std::size_t>(k - 1)] = z[k - 1] + hk;
-        if (residuals(zk.data(), col.data())) {
+        if (residuals(zk.data(), col.data(), 1)) {
           step[static_cast<std::size_t>(k)] = hk;
           ok[static_cast<std::size_t>(k)] = 1;
           return;
