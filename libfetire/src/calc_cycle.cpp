@@ -238,10 +238,9 @@ CalcCycleSummary run_calc_cycle(const TireDesign& design, const FeModel& model, 
     tasks.push_back([&, members]() {
       const auto t = std::chrono::steady_clock::now();
       CalcCaseResult& first = sum.cases[members.front()];
-      bool ran = !not_inflated(first);
-      if (!ran)
-        for (size_t i : members) sum.cases[i].message = first.message;
-      if (ran) {
+      if (not_inflated(first)) {
+        for (size_t i : members) not_inflated(sum.cases[i]);
+      } else {
         std::vector<TangentialBranch> branches;
         for (size_t i : members) {
           const StaticOptions& so = sum.cases[i].static_options;

@@ -1089,16 +1089,26 @@ PreprocessTarget make_target(std::string key, std::string unit, double target, d
   return t;
 }
 
+// One pressure's solution.
+struct PressureSolution {
+  Point x{};
+  Dampers dampers;
+  Eigen::MatrixXd jacobian;  // the last Jacobian estimate (PreprocessSummary::jacobians)
+  int iterations = 0;
+  std::string message;  // how the solver missed its tolerance (empty: it did not)
+  std::optional<std::vector<double>> achieved;  // without options.reassess: the solver's values
+  Eigen::Vector4d damping = Eigen::Vector4d::Zero();  // the damping ratios the dampers give (A c)
+};
+
 // The fitted targets from the solver's last evaluation at each pressure's solution (modal
 // frequencies and static forces) and from the damper solve (damping ratios A c), for
 // PreprocessOptions::reassess = false. False (nothing reported) where that is not available:
 // reassess on, validation or the rolling fit wanted, a pressure whose solution point was not
 // among the cached evaluations, or a fitted mode without one of the four dampers' ratios.
 bool report_from_solver(const Setup& setup, const PreprocessOptions& options,
-                        const std::vector<std::optional<std::vector<double>>>& achieved,
-                        const std::vector<Eigen::Vector4d>& damping, PreprocessSummary& summary) {
+                        const std::vector<PressureSolution>& solutions, PreprocessSummary& summary) {
   if (options.reassess || options.validate || options.fit_rolling) return false;
-  if (achieved.size() != setup.problems.size() || damping.size() != setup.problems.size()) return false;
+  if (solutions.size() != setup.problems.size()) return false;
   std::vector<PreprocessTarget> fitted;
   const auto add = [&](std::string key, std::string unit, double target, double value, double tol,
                        std::string note) {
@@ -1107,8 +1117,8 @@ bool report_from_solver(const Setup& setup, const PreprocessOptions& options,
   };
   for (std::size_t pi = 0; pi < setup.problems.size(); ++pi) {
     const PressureProblem& pp = setup.problems[pi];
-    if (!achieved[pi]) return false;
-    const std::vector<double>& v = *achieved[pi];
+    if (!solutions[pi].achieved) return false;
+    const std::vector<double>& v = *solutions[pi].achieved;
     const std::string mkey = "modal[" + std::to_string(pp.modal_index) + "].modes.";
     for (std::size_t i = 0; i < pp.targets.size(); ++i) {
       const FitTarget& t = pp.targets[i];
@@ -1123,7 +1133,7 @@ bool report_from_solver(const Setup& setup, const PreprocessOptions& options,
         int j = 0;
         while (j < 4 && name != kDamperModes[j]) ++j;
         if (j == 4) return false;
-        add(mkey + name + ".damping_ratio", "-", md.damping_ratio, damping[pi](j), kDampingTolerance,
+        add(mkey + name + ".damping_ratio", "-", md.damping_ratio, solutions[pi].damping(j), kDampingTolerance,
             "projected modal damping");
       }
     }
@@ -1279,17 +1289,6 @@ void assess(const TireDataFile& file, const std::string& label, const Setup& set
   for (auto* list : {&fitted, &validation})
     for (PreprocessTarget& t : *list) summary.targets.push_back(std::move(t));
 }
-
-// One pressure's solution.
-struct PressureSolution {
-  Point x{};
-  Dampers dampers;
-  Eigen::MatrixXd jacobian;  // the last Jacobian estimate (PreprocessSummary::jacobians)
-  int iterations = 0;
-  std::string message;  // how the solver missed its tolerance (empty: it did not)
-  std::optional<std::vector<double>> achieved;  // without options.reassess: the solver's values
-  Eigen::Vector4d damping = Eigen::Vector4d::Zero();  // the damping ratios the dampers give (A c)
-};
 
 // Solves one pressure: the static unknowns by Broyden, then Ceres' dogleg where that stalls
 // (the modal unknowns inside every evaluation), then the dampers from their linear system.
@@ -1461,26 +1460,16 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
       solutions[pi] = solve_pressure(fixed, pp, pi, options, evaluations, where);
     }
   }
-  std::vector<Point> solved;
-  std::vector<Dampers> dampers;
-  // without options.reassess: every target's value at each pressure's solution, from the
-  // solver's own evaluation there, and the four damping ratios the dampers give (A c)
-  std::vector<std::optional<std::vector<double>>> solver_achieved;
-  std::vector<Eigen::Vector4d> solver_damping;
   for (PressureSolution& s : solutions) {
-    solved.push_back(s.x);
-    dampers.push_back(s.dampers);
-    solver_achieved.push_back(std::move(s.achieved));
-    solver_damping.push_back(s.damping);
     summary.jacobians.push_back(std::move(s.jacobian));
     summary.iterations += s.iterations;
     if (summary.message.empty()) summary.message = s.message;
   }
 
   // ---- the pressure law through both pressures ----
-  BeltParameters out = belt_at(fixed, solved[0], dampers[0], problems[0].pressure);
+  BeltParameters out = belt_at(fixed, solutions[0].x, solutions[0].dampers, problems[0].pressure);
   if (problems.size() == 2) {
-    const BeltParameters two = belt_at(fixed, solved[1], dampers[1], problems[1].pressure);
+    const BeltParameters two = belt_at(fixed, solutions[1].x, solutions[1].dampers, problems[1].pressure);
     const double p1 = problems[0].pressure, p2 = problems[1].pressure;
     // value v1 at p1 (the reference), v2 at p2: k_p = (v2 / v1 - 1) / (p2 / p1 - 1)
     const auto kp = [&](double v1, double v2) {
@@ -1571,7 +1560,7 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
 
   // ---- every target again with the model as the file will load it, then validation ----
   // (or, without options.reassess, the fitted targets as the solver met them)
-  if (!report_from_solver(setup, options, solver_achieved, solver_damping, summary)) {
+  if (!report_from_solver(setup, options, solutions, summary)) {
     TireDataFile written = file;
     written.preprocessed = preprocessed_data_for(file, summary);
     assess(written, label, setup, options, summary);
