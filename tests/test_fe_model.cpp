@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <map>
 #include <numbers>
@@ -19,6 +20,7 @@
 #include <ostream>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "fetire/cavity.h"
@@ -1227,4 +1229,310 @@ TEST(AnnulusTorsion, StiffnessDependsOnTheShearModulusOnly) {
     previous = error;
   }
   EXPECT_LT(previous, 0.02) << "the finest mesh, 1152 x 8";
+}
+
+// ------------------------------------------------------------------------------------------
+// an inflated ring on a radial and tangential foundation
+
+namespace {
+
+// The in-plane frequencies of an inflated, extensible ring on an elastic foundation, from the
+// second variation of its potential energy about the inflated circle (derived here; the same
+// ring as Huang and Soedel, J. Sound Vib. 115 (1987), and the flexible-ring tire models after
+// them). Reference radius R0, inflated R = lambda R0; per unit reference length: extension
+// stiffness EA [N], bending EI [N m^2], foundation k_r, k_t [N/m^2] (linear springs anchored at
+// the reference), mass m [kg/m]; follower pressure q = p b [N/m] on the band of width b.
+// Displacements from the inflated circle w (radial, outward) and v (tangential), ' = d/dtheta:
+//   membrane: Green strain E = (|r'|^2 / R0^2 - 1) / 2 with
+//             |r'|^2 = (R + w + v')^2 + (w' - v)^2, prestress S = EA E0, E0 = (lambda^2 - 1) / 2
+//             d2U = R0 [EA (R (w + v') / R0^2)^2 + S ((w + v')^2 + (w' - v)^2) / R0^2] / 2
+//   bending:  d2U = EI ((w + w'') / R0^2)^2 R0 / 2 (curvature change in reference arc length)
+//   springs:  d2U = R0 (k_r w^2 + k_t v^2) / 2
+//   pressure: the potential -q x (enclosed area), whose second-order part is
+//             -q (w^2 + v^2 + w v' - v w') / 2
+// With w = W cos(n theta), v = V sin(n theta), averaged over theta (n = 0: w = W, v = V, the
+// same formulas), the stiffness and mass of (W, V) per unit angle are (a = EA lambda^2 / R0,
+// s = S / R0)
+//   K_WW = a + s (1 + n^2) + EI (n^2 - 1)^2 / R0^3 + R0 k_r - q
+//   K_VV = a n^2 + s (1 + n^2) + R0 k_t - q
+//   K_WV = n (a + 2 s - q),          M = m R0 I,
+// and the inflated circle's equilibrium (hoop force T = lambda S) is
+//   lambda EA (lambda^2 - 1) / 2 = q R0 lambda - k_r R0^2 (lambda - 1).
+// Checks of the formulas: n = 1 with (W, V) = (1, -1) is a rigid translation (K x = 0 without
+// springs), and n = 0 rotation V costs s - q + R0 k_t, zero without springs since then s = q.
+struct RingTheory {
+  double r0, ea, ei, kr, kt, q, m;
+  double stretch() const {  // lambda, by Newton on the equilibrium above
+    double l = 1.0;
+    for (int it = 0; it < 50; ++it) {
+      const double f = l * ea * (l * l - 1) / 2 - q * r0 * l + kr * r0 * r0 * (l - 1);
+      const double df = ea * (3 * l * l - 1) / 2 - q * r0 + kr * r0 * r0;
+      l -= f / df;
+      if (std::abs(f) < 1e-14 * q * r0) break;
+    }
+    return l;
+  }
+  // the two omega^2 [rad^2/s^2] of wave number n, ascending
+  std::array<double, 2> omega2(int n) const {
+    const double l = stretch(), s = ea * (l * l - 1) / 2 / r0, a = ea * l * l / r0, nn = n * n;
+    Eigen::Matrix2d k;
+    k(0, 0) = a + s * (1 + nn) + ei * (nn - 1) * (nn - 1) / std::pow(r0, 3) + r0 * kr - q;
+    k(1, 1) = a * nn + s * (1 + nn) + r0 * kt - q;
+    k(0, 1) = k(1, 0) = n * (a + 2 * s - q);
+    const Eigen::Vector2d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(k / (m * r0)).eigenvalues();
+    return {e[0], e[1]};
+  }
+};
+
+// The same ring as a FETire shell: a cylindrical band, axis y, N nodes per row on three rows
+// (y = 0, -b/2, -b: e1 x e2 = e_theta x (-e_y) is the outward normal, as on the tire), assembled
+// from the kernels as FeModel assembles them (MembraneQuad and TwistQuad on every quad, a
+// BendingCross on every node of the inner row carrying the whole width), with per-node linear
+// springs (radial, tangential and lateral, anchored at the reference), lumped mass and the
+// follower pressure on each row (the enclosed polygon area in the x-z plane times p and the
+// row's share of the width). Row shares 1/4, 1/2, 1/4 of b for mass, springs and pressure.
+struct ShellRing {
+  int n;
+  double r0, b, p, kr, kt, ky, m;
+  Matrix3d a, d;
+  static constexpr std::array<double, 3> kShare = {0.25, 0.5, 0.25};
+  std::vector<fetire::MembraneQuad> quads;
+  std::vector<fetire::TwistQuad> twists;
+  std::vector<std::array<int, 4>> quad_nodes;
+  std::vector<fetire::BendingCross> crosses;
+  std::vector<std::array<int, 5>> cross_nodes;
+  VectorXd x_ref;
+
+  int id(int i, int j) const { return (i % n + n) % n + n * j; }
+  int dofs() const { return 9 * n; }
+  double theta(int i) const { return 2 * kPi * i / n; }
+  Vector3d er(int i) const { return {std::cos(theta(i)), 0.0, std::sin(theta(i))}; }
+  Vector3d et(int i) const { return {-std::sin(theta(i)), 0.0, std::cos(theta(i))}; }
+  double node_length() const { return 2 * kPi * r0 / n; }
+
+  void build() {
+    x_ref.resize(dofs());
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < n; ++i) x_ref.segment<3>(3 * id(i, j)) = r0 * er(i) + Vector3d(0.0, -0.5 * b * j, 0.0);
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::array<int, 4> qn = {id(i, j), id(i + 1, j), id(i, j + 1), id(i + 1, j + 1)};
+        Eigen::Matrix<double, 12, 1> xq;
+        for (int c = 0; c < 4; ++c) xq.segment<3>(3 * c) = x_ref.segment<3>(3 * qn[static_cast<size_t>(c)]);
+        const Vector3d axis1 = (er(i + 1) - er(i)).normalized();
+        quads.emplace_back(xq, axis1, a);
+        twists.emplace_back(xq, d);
+        quad_nodes.push_back(qn);
+      }
+    for (int i = 0; i < n; ++i) {
+      const std::array<int, 5> cn = {id(i, 1), id(i - 1, 1), id(i + 1, 1), id(i, 0), id(i, 2)};
+      fetire::BendingCross::Positions xc;
+      for (int c = 0; c < 5; ++c) xc.segment<3>(3 * c) = x_ref.segment<3>(3 * cn[static_cast<size_t>(c)]);
+      crosses.emplace_back(xc, d, node_length() * b);
+      cross_nodes.push_back(cn);
+    }
+  }
+  VectorXd mass() const {
+    VectorXd mm(dofs());
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < n; ++i) mm.segment<3>(3 * id(i, j)).setConstant(kShare[static_cast<size_t>(j)] * m * node_length());
+    return mm;
+  }
+  // gradient of the total potential and its Hessian (all triplets, both triangles) at x
+  void evaluate(const VectorXd& x, VectorXd& g, Triplets& h) const {
+    g = VectorXd::Zero(dofs());
+    h.clear();
+    auto scatter = [&](const auto& res, const auto& nodes) {
+      const int nn = static_cast<int>(nodes.size());
+      for (int p1 = 0; p1 < nn; ++p1) {
+        g.segment<3>(3 * nodes[static_cast<size_t>(p1)]) += res.gradient.template segment<3>(3 * p1);
+        for (int p2 = 0; p2 < nn; ++p2)
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+              h.emplace_back(3 * nodes[static_cast<size_t>(p1)] + r, 3 * nodes[static_cast<size_t>(p2)] + c,
+                             res.hessian(3 * p1 + r, 3 * p2 + c));
+      }
+    };
+    for (size_t e = 0; e < quads.size(); ++e) {
+      Eigen::Matrix<double, 12, 1> xq;
+      for (int c = 0; c < 4; ++c) xq.segment<3>(3 * c) = x.segment<3>(3 * quad_nodes[e][static_cast<size_t>(c)]);
+      scatter(quads[e].evaluate(xq, true), quad_nodes[e]);
+      scatter(twists[e].evaluate(xq, true), quad_nodes[e]);
+    }
+    for (size_t e = 0; e < crosses.size(); ++e) {
+      fetire::BendingCross::Positions xc;
+      for (int c = 0; c < 5; ++c) xc.segment<3>(3 * c) = x.segment<3>(3 * cross_nodes[e][static_cast<size_t>(c)]);
+      scatter(crosses[e].evaluate(xc, true), cross_nodes[e]);
+    }
+    for (int j = 0; j < 3; ++j) {
+      const double share = kShare[static_cast<size_t>(j)];
+      const double qj = -p * share * b;  // the potential's factor on the row's area
+      for (int i = 0; i < n; ++i) {
+        const int k = id(i, j);
+        const double len = share * node_length();
+        const Matrix3d kf = len * (kr * er(i) * er(i).transpose() + kt * et(i) * et(i).transpose() +
+                                   ky * Vector3d::UnitY() * Vector3d::UnitY().transpose());
+        g.segment<3>(3 * k) += kf * (x.segment<3>(3 * k) - x_ref.segment<3>(3 * k));
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) h.emplace_back(3 * k + r, 3 * k + c, kf(r, c));
+        // A = sum_i (x_i z_{i+1} - x_{i+1} z_i) / 2: dA/dx_i = (z_{i+1} - z_{i-1}) / 2,
+        // dA/dz_i = (x_{i-1} - x_{i+1}) / 2, d2A/dx_i dz_{i+1} = 1/2 = -d2A/dz_i dx_{i+1}
+        const int kp = id(i + 1, j), km = id(i - 1, j);
+        g[3 * k] += qj * 0.5 * (x[3 * kp + 2] - x[3 * km + 2]);
+        g[3 * k + 2] += qj * 0.5 * (x[3 * km] - x[3 * kp]);
+        for (const auto& [r, c, v] : {std::tuple{3 * k, 3 * kp + 2, 0.5}, std::tuple{3 * k + 2, 3 * kp, -0.5}}) {
+          h.emplace_back(r, c, qj * v);
+          h.emplace_back(c, r, qj * v);
+        }
+      }
+    }
+  }
+};
+
+struct RingModes {
+  double stretch = 0.0;       // inflated radius / R0 (mean over the nodes)
+  int newton_iterations = 0;
+  fetire::SparseMatrix k;     // tangent at the inflated state
+  VectorXd mass;
+};
+
+RingModes inflate_ring(const ShellRing& ring) {
+  RingModes out;
+  VectorXd x = ring.x_ref, g;
+  Triplets h;
+  const int nd = ring.dofs();
+  fetire::SparseMatrix k(nd, nd);
+  for (int it = 0; it < 20; ++it) {
+    ring.evaluate(x, g, h);
+    k.setFromTriplets(h.begin(), h.end());
+    if (g.norm() < 1e-8 * ring.p * ring.b * ring.node_length()) break;
+    const Eigen::SimplicialLDLT<fetire::SparseMatrix> ldlt(k);
+    EXPECT_EQ(ldlt.info(), Eigen::Success);
+    x -= ldlt.solve(g);
+    out.newton_iterations = it + 1;
+  }
+  double r = 0.0;
+  for (int node = 0; node < 3 * ring.n; ++node) r += std::hypot(x[3 * node], x[3 * node + 2]);
+  out.stretch = r / (3 * ring.n) / ring.r0;
+  out.k = k;
+  out.mass = ring.mass();
+  return out;
+}
+
+// The discrete ring's eigenvalues of wave number n, exactly: the structure is invariant under
+// the rotation by 2 pi / N (node shift with the frame), so the 9-dimensional space of
+// displacements u(i, j) = Re[c_(j, dir) e^{i n theta_i} e_dir(theta_i)] (dir = r, theta, y) is
+// invariant under K and M, and (Phi^H K Phi, Phi^H M Phi) carries all of its eigenvalues.
+// Returns omega^2 of the modes whose shape is in-plane and the same on the three rows (at least
+// 99 % of the modal mass in uniform radial and tangential motion), ascending.
+struct WaveProblem {
+  Eigen::VectorXd omega2;        // the 9 eigenvalues [rad^2/s^2], ascending
+  Eigen::MatrixXcd coordinates;  // eigenvectors in M-orthonormal coordinates (columns)
+  Eigen::VectorXd mass;          // diag(Phi^H M Phi)
+};
+WaveProblem wave_problem(const ShellRing& ring, const RingModes& s, int n) {
+  using Complex = std::complex<double>;
+  Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(ring.dofs(), 9);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < ring.n; ++i) {
+      const Complex e = std::exp(Complex(0.0, n * ring.theta(i)));
+      const std::array<Vector3d, 3> dir = {ring.er(i), ring.et(i), Vector3d::UnitY()};
+      for (int c = 0; c < 3; ++c)
+        phi.block<3, 1>(3 * ring.id(i, j), 3 * j + c) = e * dir[static_cast<size_t>(c)].cast<Complex>();
+    }
+  WaveProblem w;
+  const Eigen::MatrixXcd kn = phi.adjoint() * (s.k.cast<Complex>() * phi);
+  w.mass = (phi.adjoint() * s.mass.cast<Complex>().asDiagonal() * phi).diagonal().real();
+  const Eigen::VectorXd is = w.mass.cwiseSqrt().cwiseInverse();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(is.asDiagonal() * (0.5 * (kn + kn.adjoint())) * is.asDiagonal());
+  w.omega2 = es.eigenvalues();
+  w.coordinates = es.eigenvectors();
+  return w;
+}
+
+// omega^2 of the modes of wave number n whose shape is in-plane and the same on the three rows
+// (at least 99 % of the modal mass in uniform radial and tangential motion), ascending
+std::vector<double> in_plane_ring_modes(const ShellRing& ring, const RingModes& s, int n) {
+  const WaveProblem w = wave_problem(ring, s, n);
+  std::vector<double> out;
+  for (int k = 0; k < 9; ++k) {
+    double inplane = 0.0;
+    for (int c = 0; c < 2; ++c) {  // the uniform radial and tangential shapes in those coordinates
+      Eigen::VectorXcd uni = Eigen::VectorXcd::Zero(9);
+      for (int j = 0; j < 3; ++j) uni[3 * j + c] = std::sqrt(w.mass[3 * j + c]);
+      inplane += std::norm(uni.normalized().dot(w.coordinates.col(k)));
+    }
+    if (inplane > 0.99) out.push_back(w.omega2[k]);
+  }
+  return out;
+}
+
+}  // namespace
+
+// A belt-like band (R0 = 0.3 m, b = 0.12 m: A11 = 50 MN/m, D11 = 20 N m, so EA = 6 MN,
+// EI = 2.4 N m^2; m = 3 kg/m) on sidewall-like springs (k_r = 1.2 MN/m^2, k_t = 0.4 MN/m^2)
+// inflated to 2.2 bar, built from the shell kernels, against RingTheory for n = 0 ... 6, both
+// branches (the low one bending, tension and foundation; the high one extension). Poisson's
+// ratio 0 and D12 = 0 make EA = A11 b and EI = D11 b exactly. D22 = 100 D11 keeps the band's
+// cross-section straight, as ring theory assumes: the outer rows carry no circumferential bending
+// of their own (the crosses sit on the inner row, as on the tire), and with D22 = D11 they lag
+// behind the centre in the short waves, which lowers the low branch by 0.08 % at n = 6 in the
+// limit N -> infinity. The shell measures curvature as n . x'' in reference arc length, which
+// differs from the ring's (w + w'') / R0^2 by 2 (w + v') / R0^2, the mode's membrane strain over
+// R0: below 1e-4 here in both branches. What is left is the discretization (chords, three-point
+// curvature, lumped springs and pressure), second order in 2 pi / N: about (n 2 pi / N)^2 / 20,
+// 0.12 % for n = 6 at N = 240. Asserted: Newton converges in a few steps, the inflated hoop strain
+// within 3e-3 (60 / N)^2 of the theory's (the polygon's pressure resultant, a second-order
+// error), every branch within 0.2 % at N = 240 and its error falling at least 3.5 times from
+// N = 120 to 240 (order 2: 4) where it is above 1e-4. The reduction to one wave number is checked
+// against the full model's lowest 12 modes (solve_modes) at N = 60.
+TEST(InflatedRing, FrequenciesOnAnElasticFoundationMatchRingTheory) {
+  const double r0 = 0.3, b = 0.12, p = 2.2e5, kr = 1.2e6, kt = 4.0e5, m = 3.0;
+  const Matrix3d a = voigt(5.0e7, 5.0e7, 0.0, 2.0e7), d = voigt(20.0, 2000.0, 0.0, 10.0);
+  const RingTheory theory{r0, a(0, 0) * b, d(0, 0) * b, kr, kt, p * b, m};
+  std::map<int, std::array<double, 14>> errors;  // N -> |relative error of omega| per (n, branch)
+  for (int n_circ : {60, 120, 240}) {
+    ShellRing ring{n_circ, r0, b, p, kr, kt, kr, m, a, d, {}, {}, {}, {}, {}, {}};
+    ring.build();
+    const RingModes s = inflate_ring(ring);
+    EXPECT_LE(s.newton_iterations, 6);
+    const double strain_ratio = (s.stretch - 1) / (theory.stretch() - 1);
+    std::printf("N = %d: hoop strain %.4e, theory %.4e\n", n_circ, s.stretch - 1, theory.stretch() - 1);
+    EXPECT_NEAR(strain_ratio, 1.0, 3e-3 * (60.0 / n_circ) * (60.0 / n_circ)) << "N = " << n_circ;
+    for (int wave = 0; wave <= 6; ++wave) {
+      const std::vector<double> fe = in_plane_ring_modes(ring, s, wave);
+      ASSERT_EQ(fe.size(), 2u) << "N = " << n_circ << ", n = " << wave;
+      const std::array<double, 2> th = theory.omega2(wave);
+      for (int br = 0; br < 2; ++br) {
+        const double e = std::sqrt(fe[static_cast<size_t>(br)] / th[static_cast<size_t>(br)]) - 1;
+        errors[n_circ][static_cast<size_t>(2 * wave + br)] = std::abs(e);
+        if (n_circ == 240)
+          std::printf("n = %d %s: FE %8.3f Hz, theory %8.3f Hz (%+.3f %%)\n", wave, br ? "high" : "low ",
+                      std::sqrt(fe[static_cast<size_t>(br)]) / (2 * kPi),
+                      std::sqrt(th[static_cast<size_t>(br)]) / (2 * kPi), 100 * e);
+      }
+    }
+    if (n_circ == 60) {
+      // the lowest modes of the whole model are those of the wave numbers (each n >= 1 twice)
+      fetire::ModalOptions mo;
+      mo.modes = 12;
+      const auto sol = fetire::solve_modes(s.k, s.mass, std::nullopt, mo);
+      ASSERT_TRUE(sol.converged()) << sol.message;
+      std::vector<double> all;
+      for (int wave = 0; wave <= 30; ++wave) {
+        const Eigen::VectorXd ev = wave_problem(ring, s, wave).omega2;  // all, not only in-plane
+        for (int k = 0; k < 9; ++k)
+          for (int rep = 0; rep < (wave == 0 || 2 * wave == n_circ ? 1 : 2); ++rep) all.push_back(ev[k]);
+      }
+      std::sort(all.begin(), all.end());
+      for (int k = 0; k < mo.modes; ++k)
+        EXPECT_NEAR(sol.omega2[k], all[static_cast<size_t>(k)], 1e-7 * all[static_cast<size_t>(k)]) << "mode " << k;
+    }
+  }
+  for (size_t k = 0; k < 14; ++k) {
+    EXPECT_LT(errors[240][k], 2e-3) << "n = " << k / 2 << (k % 2 ? " high" : " low");
+    if (errors[240][k] > 1e-4) {
+      EXPECT_GT(errors[120][k] / errors[240][k], 3.5) << "n = " << k / 2 << (k % 2 ? " high" : " low");
+    }
+  }
 }
