@@ -1,5 +1,6 @@
 #include "fetire/newton.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -133,6 +134,16 @@ bool preconditioned_cg(const SparseMatrix& K, const std::optional<RankOne>& rank
   return false;
 }
 
+// The CG tolerance eta of an iteration with residual norm `norm` (NewtonOptions::adaptive_forcing):
+// Eisenstat-Walker choice 2 (gamma = 0.9, exponent 2) from the last iteration's norm
+// (previous_norm = 0: the first iteration), clamped as documented there.
+double forcing_term(const NewtonOptions& options, double norm, double previous_norm, double tolerance) {
+  constexpr double kGamma = 0.9, kMax = 0.1;
+  if (!options.adaptive_forcing || !(previous_norm > 0.0)) return options.reuse_tolerance;
+  const double eta = std::clamp(kGamma * (norm / previous_norm) * (norm / previous_norm), options.reuse_tolerance, kMax);
+  return std::max(eta, std::min(kMax, 0.5 * tolerance / norm));
+}
+
 }  // namespace
 
 NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const NewtonOptions& options,
@@ -153,6 +164,7 @@ NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const Ne
   if (!system.evaluate(u, r, &K, &rank_one)) return finish(Termination::kFailure, "the start state is not admissible");
   const double tol = options.relative_residual_tolerance * system.force_scale() + options.absolute_residual_tolerance;
 
+  double previous_norm = 0.0;  // |r| of the last iteration (0: none yet)
   for (int it = 1; it <= options.max_iterations; ++it) {
     NewtonIteration rec;
     rec.iteration = it;
@@ -165,8 +177,8 @@ NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const Ne
     bool solved = false;
     if (options.reuse_factorization && solver.has_factorization(r.size()) && solver.positive_definite()) {
       int cg = 0;
-      solved = preconditioned_cg(K, rank_one, solver, -r, options.reuse_tolerance, options.reuse_max_cg_iterations,
-                                 du, cg);
+      const double eta = forcing_term(options, rec.residual_norm, previous_norm, tol);
+      solved = preconditioned_cg(K, rank_one, solver, -r, eta, options.reuse_max_cg_iterations, du, cg);
       s.cg_iterations += cg;
       if (solved) ++s.reused_factorizations;
     }
@@ -192,6 +204,7 @@ NewtonSummary solve_newton(NonlinearSystem& system, Eigen::VectorXd& u, const Ne
       return finish(Termination::kNoConvergence,
                     "the line search found no acceptable step along the Newton direction");
     }
+    previous_norm = rec.residual_norm;
     u += alpha * du;
     rec.alpha = alpha;
     rec.step_norm = alpha * du.lpNorm<Eigen::Infinity>();

@@ -71,11 +71,22 @@ struct NewtonOptions {
   /// costing a triangular solve and a product (about 1/40 of a factorization on the tire mesh).
   /// Needs a positive definite tangent (CG reports a non-positive curvature and then refactorizes).
   bool reuse_factorization = false;
-  /// CG accepts the step when |K du + r| <= reuse_tolerance |r| [-], in (0, 1). An inexact
-  /// Newton step with forcing term eta contracts the residual by about eta near the solution, so
-  /// 1e-4 costs no iteration where the residual falls from ~1e-3 to the tolerance in two steps
-  /// anyway (the flat benchmark case: 132 Newton iterations with exact and with these steps).
+  /// CG accepts the step when |K du + r| <= eta |r| with the forcing term eta [-], in (0, 1):
+  /// reuse_tolerance, or with adaptive_forcing at least that. An inexact Newton step contracts
+  /// the residual by about eta near the solution, so 1e-4 costs no iteration where the residual
+  /// falls from ~1e-3 to the tolerance in two steps anyway (the flat benchmark case: 132 Newton
+  /// iterations with exact and with these steps).
   double reuse_tolerance = 1e-4;
+  /// Eisenstat and Walker's forcing term (SIAM J. Sci. Comput. 17, 1996, choice 2) for the CG
+  /// solves: eta_k = 0.9 (|r_k| / |r_k-1|)^2 clamped to [reuse_tolerance, 0.1] (their
+  /// safeguard against an abrupt fall of eta only acts above 0.1; a smaller eta is only more
+  /// precise), reuse_tolerance in the first iteration of a solve; and never below
+  /// 0.5 tol / |r_k| (a step need not reduce the residual far below the convergence tolerance).
+  /// While the residual falls slowly (contact nodes touching down or changing between stick and
+  /// slip) a precise solve buys nothing; once Newton converges quadratically the ratio, and with
+  /// it eta, is small. The flat benchmark case: 1524 -> 1051 CG iterations, 141 -> 147 Newton
+  /// iterations, 17 -> 14 factorizations, same forces to the Newton tolerance.
+  bool adaptive_forcing = true;
   /// CG iterations before a fresh factorization, >= 1. A factorization of the default tire
   /// mesh costs about 50 CG iterations (55 ms against 1.1 ms); typical reused steps take 8-12.
   int reuse_max_cg_iterations = 20;
