@@ -685,3 +685,28 @@ TEST(FeStatic, TangentialCasesFromOneLoadingMatchTheirOwnRuns) {
   EXPECT_TRUE(bad[0].converged());
   EXPECT_TRUE(bad[1].invalid_input);
 }
+
+// A cleat with 2 mm chamfers (trapezoid 20 x 10 mm, top 16 mm) on the default mesh, whose two
+// tread rows nearest the contact land 7.2 mm either side of the cleat's centre line, 0.8 mm
+// inside the chamfers. With the tangent plane sampled over 1 mm there (the default spacing) the
+// plane tilted the plateau under those rows and lowered it by up to 0.8 mm, and the first step
+// failed after 6 cutbacks; the static case now takes the spacing at most edge / 10 (0.2 mm).
+// Asserted: it converges, and halving the spacing again leaves Fz unchanged (1e-6: both planes
+// are the plateau's own under those rows, so what is left is the Newton tolerance), which a
+// spacing that still reached the chamfer would not.
+TEST(FeStatic, AChamferedCleatIsResolvedAndConvergesWithThePlaneSpacing) {
+  const TireSetup& s = setup(kDefaultDesign, 72, 25);
+  StaticOptions o = deflection_case(StaticCase::kCleatTransversal, 0.010, 4);
+  o.cleat = ftire::parse_cleat_spec("20x10:profile=trapezoid:edge=2mm");
+  const CaseRun coarse = run_case(s, o);
+  ASSERT_TRUE(coarse.summary.converged()) << coarse.summary.BriefReport();
+  o.contact.plane_spacing_m = 0.1e-3;
+  const CaseRun fine = run_case(s, o);
+  ASSERT_TRUE(fine.summary.converged()) << fine.summary.BriefReport();
+  ASSERT_EQ(coarse.summary.steps.size(), fine.summary.steps.size());
+  for (size_t k = 0; k < fine.summary.steps.size(); ++k) {
+    const double a = coarse.summary.steps[k].force_n.z(), b = fine.summary.steps[k].force_n.z();
+    std::printf("[ figures  ] step %zu: Fz %.2f N (spacing 0.2 mm), %.2f N (0.1 mm)\n", k + 1, a, b);
+    EXPECT_NEAR(a / b, 1.0, 1e-6) << "step " << k + 1;
+  }
+}

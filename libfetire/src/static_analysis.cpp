@@ -79,6 +79,9 @@ double StaticSummary::vertical_stiffness_n_m() const {
 namespace {
 
 constexpr GasProcess kStaticGas = GasProcess::kIsothermal;
+// largest tangent-plane spacing on a chamfered or rounded cleat, as a fraction of its edge [-]
+// (docs/fetire-static.md, "Cleat edges")
+constexpr double kEdgeSpacingFraction = 0.1;
 
 // r(u) = f_int(u) - p_g(V) dV/du - f_c(u) with the gas amount fixed (isothermal) and the road at
 // the contact's current pose; tangent K_int - p_g d2V/du2 + sym(K_c) + (p_abs / V) dV dV^T, the
@@ -625,6 +628,10 @@ std::optional<PathState> LoadCaseRunner::load() {
     road_ = std::make_unique<ftire::FlatRoad>(0.0, 1.0);
   }
   contact_options_ = options_.contact;
+  // the tangent plane must resolve a chamfered or rounded edge (StaticOptions::contact)
+  if (options_.cleat && options_.cleat->cleat.profile != ftire::CleatProfile::kRect && options_.cleat->cleat.edge > 0.0)
+    contact_options_.plane_spacing_m =
+        std::min(contact_options_.plane_spacing_m, kEdgeSpacingFraction * options_.cleat->cleat.edge);
   if (is_tangential_case(options_.load_case))
     contact_options_.friction_data = ContactOptions::default_friction(options_.high_friction_mu);
 

@@ -93,6 +93,9 @@ struct StaticOptions {
   /// both stages of those cases.
   double high_friction_mu = 3.0;
   int max_cutbacks = 6;  ///< halvings of a failed step before giving up, >= 0
+  /// Road contact. On a trapezoid or round cleat the tangent plane's spacing is at most a tenth
+  /// of the cleat's edge (a plane sampled across the edge tilts the plateau beside it and lowers
+  /// a rounded top; docs/fetire-static.md "Cleat edges").
   ContactOptions contact;
   /// Newton settings of every step. The relative residual tolerance is 1e-7 of the force scale
   /// (about 0.5 mN on a 5 kN load), not the smooth inflation's 1e-9: at the stick/slip edge of
