@@ -423,9 +423,30 @@ class StageProblem {
     if (!last_ok_) return false;
     std::copy(last_r_.data(), last_r_.data() + m(), r);
     if (jac) {
+      // a column whose candidate was rejected (its preprocessing or a test did not converge) is
+      // taken once more from the other side of z; only if that fails too is the point lost
+      std::vector<int> retry;
+      std::vector<TireData> again;
+      for (int j = 0; j < n(); ++j) {
+        if (ev[k + static_cast<std::size_t>(j)].ok) continue;
+        const double h = -steps[j];
+        if (z[j] + h < lo_[j] || z[j] + h > hi_[j]) return false;
+        std::vector<double> zp = zb;
+        zp[j] += h;
+        again.push_back(candidate(zp.data()));
+        retry.push_back(j);
+        steps[j] = h;
+      }
+      if (!again.empty()) {
+        std::vector<Evaluation> ev2 = ev_.run(again);
+        evaluations_ += static_cast<int>(again.size());
+        for (std::size_t q = 0; q < retry.size(); ++q) {
+          if (!ev2[q].ok) return false;
+          ev[k + static_cast<std::size_t>(retry[q])] = std::move(ev2[q]);
+        }
+      }
       Eigen::VectorXd rp(m());
       for (int j = 0; j < n(); ++j, ++k) {
-        if (!ev[k].ok) return false;
         residuals(ev[k], rp.data(), nullptr);
         for (int i = 0; i < m(); ++i) jac[static_cast<std::size_t>(i) * n() + j] = (rp[i] - last_r_[i]) / steps[j];
       }
