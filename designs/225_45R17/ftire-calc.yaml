@@ -6,7 +6,7 @@ identification:
   size: "225/45 R17 91W"
   name: "generic 225/45 R17 91W ultra-high-performance tire built from the passenger_car template (computed by fetire-calc run)"
 geometry:
-  rolling_circumference: 1.9595857097433325  # m
+  rolling_circumference: 1.9595857104094534  # m
   overall_diameter: 0.6344  # m
   section_width: 0.22560074672171238  # m
   rim_diameter: 0.431  # m
@@ -35,128 +35,128 @@ modal:
   - pressure: 260000.0  # Pa
     modes:
       out_of_plane_translation:
-        frequency: 45.204977214275424  # Hz
-        damping_ratio: 0.03146925483020752  # -
+        frequency: 45.20497721488687  # Hz
+        damping_ratio: 0.031469254830690976  # -
       in_plane_rotation:
-        frequency: 51.46015595797881  # Hz
-        damping_ratio: 0.036110883086651335  # -
+        frequency: 51.4601559584229  # Hz
+        damping_ratio: 0.03611088308593659  # -
       out_of_plane_rotation:
-        frequency: 51.470256224731756  # Hz
-        damping_ratio: 0.035147026895842794  # -
+        frequency: 51.47025622516538  # Hz
+        damping_ratio: 0.035147026895553574  # -
       in_plane_translation:
-        frequency: 77.59784740594922  # Hz
-        damping_ratio: 0.030265469902607076  # -
+        frequency: 77.597847405716  # Hz
+        damping_ratio: 0.030265469902970184  # -
       out_of_plane_bending_2:
-        frequency: 93.53338786270203  # Hz
-        damping_ratio: 0.026834038054307653  # -
+        frequency: 93.5333878627906  # Hz
+        damping_ratio: 0.02683403805461069  # -
       in_plane_bending_2:
-        frequency: 100.49020782424684  # Hz
-        damping_ratio: 0.02050204342761954  # -
+        frequency: 100.490207824096  # Hz
+        damping_ratio: 0.020502043428183934  # -
       in_plane_bending_3:
-        frequency: 124.12755533705067  # Hz
-        damping_ratio: 0.01546288394318813  # -
+        frequency: 124.12755533710676  # Hz
+        damping_ratio: 0.015462883943772791  # -
       out_of_plane_bending_3:
-        frequency: 134.01847849836005  # Hz
-        damping_ratio: 0.022515935063302378  # -
+        frequency: 134.0184784984524  # Hz
+        damping_ratio: 0.022515935064003317  # -
       in_plane_bending_4:
-        frequency: 148.68623128802935  # Hz
-        damping_ratio: 0.014035600128672695  # -
+        frequency: 148.68623128830063  # Hz
+        damping_ratio: 0.01403560012922936  # -
       out_of_plane_bending_4:
-        frequency: 159.57050932993687  # Hz
-        damping_ratio: 0.02162261517702509  # -
+        frequency: 159.5705093303459  # Hz
+        damping_ratio: 0.02162261517778698  # -
       in_plane_bending_5:
-        frequency: 172.40640786415557  # Hz
-        damping_ratio: 0.015056638370247608  # -
+        frequency: 172.40640786457223  # Hz
+        damping_ratio: 0.015056638370910353  # -
       out_of_plane_bending_5:
-        frequency: 178.59022127759488  # Hz
-        damping_ratio: 0.02276527222072238  # -
+        frequency: 178.59022127806628  # Hz
+        damping_ratio: 0.022765272221435835  # -
       in_plane_bending_6:
-        frequency: 193.90083728851044  # Hz
-        damping_ratio: 0.01891801262816806  # -
+        frequency: 193.90083728880865  # Hz
+        damping_ratio: 0.018918012629840206  # -
       out_of_plane_bending_6:
-        frequency: 195.1305092811683  # Hz
-        damping_ratio: 0.025448508310694364  # -
+        frequency: 195.13050928137676  # Hz
+        damping_ratio: 0.025448508310715306  # -
       out_of_plane_bending_7:
-        frequency: 210.91325945337653  # Hz
-        damping_ratio: 0.029388076675976316  # -
+        frequency: 210.9132594533646  # Hz
+        damping_ratio: 0.029388076677343535  # -
       in_plane_bending_7:
-        frequency: 212.27287213241934  # Hz
-        damping_ratio: 0.025773370356741897  # -
+        frequency: 212.2728721325218  # Hz
+        damping_ratio: 0.02577337035742077  # -
   - pressure: 210000.0  # Pa
     modes:
       out_of_plane_translation:
-        frequency: 42.66834399048102  # Hz
-        damping_ratio: 0.03258954422766392  # -
+        frequency: 42.668343990748475  # Hz
+        damping_ratio: 0.03258954422878164  # -
       out_of_plane_rotation:
-        frequency: 48.92733989389966  # Hz
-        damping_ratio: 0.037282215969416076  # -
+        frequency: 48.9273398939041  # Hz
+        damping_ratio: 0.03728221596932962  # -
       in_plane_rotation:
-        frequency: 49.204803774694334  # Hz
-        damping_ratio: 0.03906611342928737  # -
+        frequency: 49.204803774638314  # Hz
+        damping_ratio: 0.03906611342912602  # -
       in_plane_translation:
-        frequency: 73.79609518703076  # Hz
-        damping_ratio: 0.03294742903751567  # -
+        frequency: 73.79609518699682  # Hz
+        damping_ratio: 0.03294742903822098  # -
       out_of_plane_bending_2:
-        frequency: 88.15460742124516  # Hz
-        damping_ratio: 0.029718601176146702  # -
+        frequency: 88.1546074217391  # Hz
+        damping_ratio: 0.029718601176370107  # -
       in_plane_bending_2:
-        frequency: 93.89532739109109  # Hz
-        damping_ratio: 0.023082598669261458  # -
+        frequency: 93.89532739123973  # Hz
+        damping_ratio: 0.023082598670175137  # -
       in_plane_bending_3:
-        frequency: 114.74323200879542  # Hz
-        damping_ratio: 0.017750503323115088  # -
+        frequency: 114.74323200941221  # Hz
+        damping_ratio: 0.017750503323904602  # -
       out_of_plane_bending_3:
-        frequency: 125.1133178200651  # Hz
-        damping_ratio: 0.02537899092694661  # -
+        frequency: 125.11331782182984  # Hz
+        damping_ratio: 0.0253789909274579  # -
       in_plane_bending_4:
-        frequency: 136.821364571018  # Hz
-        damping_ratio: 0.016241373157534923  # -
+        frequency: 136.82136457243885  # Hz
+        damping_ratio: 0.01624137315799607  # -
       out_of_plane_bending_4:
-        frequency: 148.3332498696503  # Hz
-        damping_ratio: 0.02454671716031405  # -
+        frequency: 148.33324987303575  # Hz
+        damping_ratio: 0.02454671716046464  # -
       in_plane_bending_5:
-        frequency: 158.5908558615104  # Hz
-        damping_ratio: 0.017250696354100738  # -
+        frequency: 158.5908558640292  # Hz
+        damping_ratio: 0.017250696354017325  # -
       out_of_plane_bending_5:
-        frequency: 165.94091061423106  # Hz
-        damping_ratio: 0.025814443527310754  # -
+        frequency: 165.94091061897973  # Hz
+        damping_ratio: 0.025814443526918723  # -
       in_plane_bending_6:
-        frequency: 179.07727359863497  # Hz
-        damping_ratio: 0.02085503773535738  # -
+        frequency: 179.0772736029184  # Hz
+        damping_ratio: 0.02085503773414554  # -
       out_of_plane_bending_6:
-        frequency: 181.79232254821156  # Hz
-        damping_ratio: 0.02860756948345223  # -
+        frequency: 181.7923225546462  # Hz
+        damping_ratio: 0.02860756948219741  # -
       out_of_plane_bending_7:
-        frequency: 197.5394089021719  # Hz
-        damping_ratio: 0.03253912230486738  # -
+        frequency: 197.53940890959475  # Hz
+        damping_ratio: 0.032539122303185876  # -
       in_plane_bending_7:
-        frequency: 197.78192621129247  # Hz
-        damping_ratio: 0.02729186998844616  # -
+        frequency: 197.78192621725515  # Hz
+        damping_ratio: 0.02729186998591395  # -
 static:
   - pressure: 260000.0  # Pa
     flat:
-      deflection: [0.0035180393302675244, 0.009277022077321093, 0.013278070123224593, 0.016923230756569388, 0.02064971947568471, 0.024035076174024787]  # m
-      fz: [787.9753237400168, 2494.6519210474203, 3765.1185626967526, 4905.615107034503, 6110.119357924032, 7237.520083697732]  # N
+      deflection: [0.0035180393302617747, 0.00927702241229681, 0.013278070272271911, 0.01692323082910266, 0.02064971900418212, 0.024035075578499907]  # m
+      fz: [787.9752828950141, 2494.6520223356556, 3765.1186131533827, 4905.615236657355, 6110.119323891092, 7237.519980697779]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0035180393302675244, 0.007429400759788547, 0.010354425704445457, 0.013216259352254168, 0.01635190281014911, 0.019835692519346495]  # m
-      fz: [735.6295863037853, 1760.197722104356, 2539.017317355624, 3255.322561980798, 4027.0083024498263, 4824.9771379402955]  # N
+      deflection: [0.0035180393302617747, 0.007429400626062545, 0.010354425619861664, 0.01321625928874551, 0.01635190273909107, 0.019835692361568423]  # m
+      fz: [735.6296076178762, 1760.197698926045, 2539.0173055490086, 3255.3225586800436, 4027.0082933716208, 4824.977104739595]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0035180393302675244, 0.009023515709390032, 0.013598652340646528, 0.018460976012589937, 0.023134117433226797, 0.030623774430946514]  # m
-      fz: [546.7646789211706, 1536.1665458085022, 2321.40701556763, 3178.1609429702316, 3926.737822156869, 4824.953467651132]  # N
+      deflection: [0.0035180393302617747, 0.009023515706897998, 0.013598652355586056, 0.0184609761622953, 0.023134115594146694, 0.030623783846326948]  # m
+      fz: [546.7646791393174, 1536.166542734824, 2321.4069989376812, 3178.161187491744, 3926.737415827301, 4824.953272997153]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
-      deflection: [0.0033210591270569586, 0.016251246657001884, 0.02024320467964244, 0.02350697277792554, 0.026529042598562327, 0.02926438374970698]  # m
-      fz: [353.61864549910064, 3433.756247192161, 4535.410198218136, 5482.883544593591, 6410.862569159595, 7237.492158001278]  # N
+      deflection: [0.0033210591270571807, 0.016251246348550394, 0.02024320435425256, 0.02350697258094251, 0.026529041992092023, 0.029264383912674673]  # m
+      fz: [353.61865352259485, 3433.756218246816, 4535.410143545922, 5482.883616662948, 6410.862476213034, 7237.4921652400735]  # N
     camber_cleat:
       camber: 0.10471975511965977  # rad
       cleat:
@@ -164,45 +164,45 @@ static:
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0033210591270569586, 0.012723297733151366, 0.016368530040395568, 0.019669856436275338, 0.02286534751143508, 0.02606892306199356]  # m
-      fz: [318.3666456628614, 2085.1241648967903, 2822.2507434971326, 3504.413197705653, 4173.406179642221, 4824.979856684478]  # N
+      deflection: [0.0033210591270571807, 0.012723297797702126, 0.01636852978027507, 0.019669857185681924, 0.022865346780571512, 0.02606892315908195]  # m
+      fz: [318.3666436213734, 2085.124266699662, 2822.250605154864, 3504.4134524019937, 4173.406004215884, 4824.979842522307]  # N
     rolling:
       - speed: 2.7777777777777777  # m/s
-        deflection: [0.0035180393302675244, 0.009277022077321093, 0.013278070123224593, 0.016923230756569388, 0.02064971947568471, 0.024035076174024787]  # m
-        fz: [787.9753237400168, 2494.6519210474203, 3765.1185626967526, 4905.615107034503, 6110.119357924032, 7237.520083697732]  # N
+        deflection: [0.0035180393302617747, 0.00927702241229681, 0.013278070272271911, 0.01692323082910266, 0.02064971900418212, 0.024035075578499907]  # m
+        fz: [787.9752828950141, 2494.6520223356556, 3765.1186131533827, 4905.615236657355, 6110.119323891092, 7237.519980697779]  # N
       - speed: 27.77777777777778  # m/s
-        deflection: [0.0035180393302675244, 0.009277022077321093, 0.013278070123224593, 0.016923230756569388, 0.02064971947568471, 0.024035076174024787]  # m
-        fz: [827.3740899270177, 2619.3845170997915, 3953.3744908315903, 5150.895862386228, 6415.625325820233, 7599.396087882619]  # N
-    lateral_stiffness: 214179.32712765335  # N/m
-    longitudinal_stiffness: 412884.62535246444  # N/m
-    torsional_stiffness: 5588.616807897318  # N m/rad
+        deflection: [0.0035180393302617747, 0.00927702241229681, 0.013278070272271911, 0.01692323082910266, 0.02064971900418212, 0.024035075578499907]  # m
+        fz: [827.3740470397648, 2619.3846234524385, 3953.3745438110523, 5150.895998490223, 6415.625290085647, 7599.395979732668]  # N
+    lateral_stiffness: 214179.3544019691  # N/m
+    longitudinal_stiffness: 412884.76217110205  # N/m
+    torsional_stiffness: 5588.630249946221  # N m/rad
     footprint:
-      length: 0.12146074644042268  # m
-      width: 0.17024841353480638  # m
+      length: 0.12146065366682046  # m
+      width: 0.1702484130827329  # m
   - pressure: 210000.0  # Pa
     flat:
-      deflection: [0.003513014786610457, 0.010156474844893846, 0.014797460384289886, 0.01912315108434898, 0.023440574776165075, 0.027485508712689715]  # m
-      fz: [692.2196138007823, 2417.2410358261077, 3687.003719461927, 4872.012292573866, 6102.862668128418, 7237.49988329549]  # N
+      deflection: [0.003513014786586943, 0.010156474893577346, 0.014797460450183287, 0.0191231513585043, 0.023440574884699965, 0.027485508704146455]  # m
+      fz: [692.2196092069296, 2417.241037046012, 3687.003678799377, 4872.012333779669, 6102.862698466487, 7237.499888749111]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003513014786610457, 0.008030749239450853, 0.011445114172890456, 0.014944370659483478, 0.018770398746948375, 0.023518567075574027]  # m
-      fz: [649.394666038181, 1687.3079826734834, 2457.3713886965793, 3200.327848390656, 3963.002094237791, 4824.946155422838]  # N
+      deflection: [0.003513014786586943, 0.008030749252682831, 0.011445115065932446, 0.014944370281837373, 0.01877039865373673, 0.02351856708595931]  # m
+      fz: [649.3946643854749, 1687.307782750144, 2457.3715985742824, 3200.3277693775044, 3963.00208178234, 4824.946150051414]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003513014786610457, 0.009635016194281377, 0.015054320134164747, 0.0206542375682718, 0.028291199061531783, 0.033251191167824865]  # m
-      fz: [496.74077613472946, 1449.919022194402, 2273.1128356969207, 2957.7188848613782, 4022.001928654207, 4825.003511804652]  # N
+      deflection: [0.003513014786586943, 0.009635016602891289, 0.015054320188740939, 0.020654237657241743, 0.02829119848710176, 0.033251191027131255]  # m
+      fz: [496.7407463886494, 1449.919097167297, 2273.1128478996807, 2957.7189403826483, 4022.002063715607, 4825.003520252361]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
-      deflection: [0.0033207947501065114, 0.018058428892119633, 0.02268696032361368, 0.026438462359478557, 0.029757746091630635, 0.03293859970892927]  # m
-      fz: [312.0968040575228, 3381.5300909850907, 4505.211746893006, 5491.748453306166, 6358.685781240248, 7237.501887059023]  # N
+      deflection: [0.0033207947500970905, 0.018058428831043374, 0.02268696027460642, 0.026438462608618946, 0.02975774722571791, 0.03293860027156176]  # m
+      fz: [312.0968052941137, 3381.530080135818, 4505.211678002134, 5491.748291333241, 6358.685966371174, 7237.501886740133]  # N
     camber_cleat:
       camber: 0.10471975511965977  # rad
       cleat:
@@ -210,21 +210,21 @@ static:
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0033207947501065114, 0.014151421140595538, 0.018399452405662757, 0.022352910057208963, 0.0261132141755315, 0.03005383356299903]  # m
-      fz: [278.7844086621727, 2048.5001985451627, 2780.7054376963106, 3485.079288963068, 4131.892493862298, 4824.992327903771]  # N
+      deflection: [0.0033207947500970905, 0.014151420512200866, 0.01839945197870416, 0.022352909765843733, 0.026113214056933842, 0.03005383356232936]  # m
+      fz: [278.78442390173126, 2048.500093893493, 2780.705367716711, 3485.079237717876, 4131.892476391458, 4824.992328012487]  # N
     rolling:
       - speed: 2.7777777777777777  # m/s
-        deflection: [0.003513014786610457, 0.010156474844893846, 0.014797460384289886, 0.01912315108434898, 0.023440574776165075, 0.027485508712689715]  # m
-        fz: [692.2196138007823, 2417.2410358261077, 3687.003719461927, 4872.012292573866, 6102.862668128418, 7237.49988329549]  # N
+        deflection: [0.003513014786586943, 0.010156474893577346, 0.014797460450183287, 0.0191231513585043, 0.023440574884699965, 0.027485508704146455]  # m
+        fz: [692.2196092069296, 2417.241037046012, 3687.003678799377, 4872.012333779669, 6102.862698466487, 7237.499888749111]  # N
       - speed: 27.77777777777778  # m/s
-        deflection: [0.003513014786610457, 0.010156474844893846, 0.014797460384289886, 0.01912315108434898, 0.023440574776165075, 0.027485508712689715]  # m
-        fz: [726.8305944908215, 2538.103087617413, 3871.3539054350235, 5115.61290720256, 6408.005801534839, 7599.3748774602645]  # N
-    lateral_stiffness: 194268.54273556056  # N/m
-    longitudinal_stiffness: 389232.74911561765  # N/m
-    torsional_stiffness: 6225.888687852045  # N m/rad
+        deflection: [0.003513014786586943, 0.010156474893577346, 0.014797460450183287, 0.0191231513585043, 0.023440574884699965, 0.027485508704146455]  # m
+        fz: [726.8305896672761, 2538.1030888983128, 3871.3538627393464, 5115.612950468652, 6408.005833389811, 7599.374883186567]  # N
+    lateral_stiffness: 194268.5416233163  # N/m
+    longitudinal_stiffness: 389232.74911472196  # N/m
+    torsional_stiffness: 6225.888421500428  # N m/rad
     footprint:
-      length: 0.12125893316109249  # m
-      width: 0.18469420060528355  # m
+      length: 0.12125893322983887  # m
+      width: 0.18469420078775528  # m
 operating:
   nominal_pressure: 260000.0  # Pa
   nominal_load: 4825.0  # N
@@ -252,68 +252,68 @@ provenance:
 # basic_data_sha256 is the SHA-256 of the first document's bytes and the preprocessing
 # version matches. Values are SI; their meaning is documented by the model.
 preprocessed:
-  basic_data_sha256: "eb489fbef64eea83f4396cfb8700951ece2d45d7d63d0f9c3c03065ff07399d5"
+  basic_data_sha256: "d795f9ed1efc9c5477debdb6200363f90f90cc707952cd62785d24b98788fd14"
   preprocessing_version: "1"
   hand_parameterized: false
   internal:
     belt_radius_m: 0.30569999999999997
     belt_width_m: 0.1739
-    belt_pressure_width_m: 0.1102810764685429
-    belt_pressure_width_pressure_sensitivity: -0.8576067271226955
+    belt_pressure_width_m: 0.11028107645981883
+    belt_pressure_width_pressure_sensitivity: -0.857606728626987
     belt_mass_kg: 6.688309049726468
     belt_reference_pressure_pa: 260000.0
-    belt_radial_stiffness_n_m2: 138949.11904778448
-    belt_radial_stiffness_quadratic_n_m3: 23115776.74304946
+    belt_radial_stiffness_n_m2: 138949.2221587638
+    belt_radial_stiffness_quadratic_n_m3: 23115778.497996002
     belt_radial_stiffness_cubic_n_m4: 0.0
-    belt_radial_damping_n_s_m2: 124.76339433779016
-    belt_radial_maxwell_stiffness_n_m2: 6947.455952389224
-    belt_radial_maxwell_damping_n_s_m2: 13.894911904778448
-    belt_radial_friction_stiffness_n_m2: 1158374.0954409672
-    belt_radial_friction_force_n_m: 1158.3740954409673
-    belt_radial_pressure_sensitivity: 5.15583079697477
-    belt_radial_damping_pressure_sensitivity: -0.18395442357244332
-    belt_radial_friction_stiffness_pressure_sensitivity: -0.04302071243650874
-    belt_radial_stiffness_quadratic_pressure_sensitivity: -0.07482074048578005
-    belt_radial_friction_force_pressure_sensitivity: -0.04302071243650758
-    belt_tangential_stiffness_n_m2: 364034.8471002353
+    belt_radial_damping_n_s_m2: 124.76339434063556
+    belt_radial_maxwell_stiffness_n_m2: 6947.46110793819
+    belt_radial_maxwell_damping_n_s_m2: 13.894922215876381
+    belt_radial_friction_stiffness_n_m2: 1158373.9923113813
+    belt_radial_friction_force_n_m: 1158.3739923113812
+    belt_radial_pressure_sensitivity: 5.155830830616649
+    belt_radial_damping_pressure_sensitivity: -0.1839544236418517
+    belt_radial_friction_stiffness_pressure_sensitivity: -0.043021179311688855
+    belt_radial_stiffness_quadratic_pressure_sensitivity: -0.07482275202714402
+    belt_radial_friction_force_pressure_sensitivity: -0.04302117931169001
+    belt_tangential_stiffness_n_m2: 364034.84710490005
     belt_tangential_stiffness_quadratic_n_m3: 0.0
     belt_tangential_stiffness_cubic_n_m4: 0.0
-    belt_tangential_damping_n_s_m2: 81.31302102407595
+    belt_tangential_damping_n_s_m2: 81.31302102350624
     belt_tangential_maxwell_stiffness_n_m2: 0.0
     belt_tangential_maxwell_damping_n_s_m2: 0.0
     belt_tangential_friction_stiffness_n_m2: 0.0
     belt_tangential_friction_force_n_m: 0.0
-    belt_tangential_pressure_sensitivity: 0.4458141412538884
-    belt_tangential_damping_pressure_sensitivity: -0.17900375329082696
-    belt_tangential_friction_stiffness_pressure_sensitivity: 0.4458141412538884
-    belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.4458141412538884
+    belt_tangential_pressure_sensitivity: 0.44581414124474195
+    belt_tangential_damping_pressure_sensitivity: -0.17900375333137533
+    belt_tangential_friction_stiffness_pressure_sensitivity: 0.44581414124474195
+    belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.44581414124474195
     belt_tangential_friction_force_pressure_sensitivity: 0.0
-    belt_lateral_stiffness_n_m2: 280913.92737070844
+    belt_lateral_stiffness_n_m2: 280913.9273831417
     belt_lateral_stiffness_quadratic_n_m3: 0.0
     belt_lateral_stiffness_cubic_n_m4: 0.0
-    belt_lateral_damping_n_s_m2: 62.24774216026825
+    belt_lateral_damping_n_s_m2: 62.24774216191218
     belt_lateral_maxwell_stiffness_n_m2: 0.0
     belt_lateral_maxwell_damping_n_s_m2: 0.0
     belt_lateral_friction_stiffness_n_m2: 0.0
     belt_lateral_friction_force_n_m: 0.0
-    belt_lateral_pressure_sensitivity: 0.5672121848669524
-    belt_lateral_damping_pressure_sensitivity: 0.11706326572845202
-    belt_lateral_friction_stiffness_pressure_sensitivity: 0.5672121848669524
-    belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.5672121848669524
+    belt_lateral_pressure_sensitivity: 0.5672121848997901
+    belt_lateral_damping_pressure_sensitivity: 0.11706326568836146
+    belt_lateral_friction_stiffness_pressure_sensitivity: 0.5672121848997901
+    belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.5672121848997901
     belt_lateral_friction_force_pressure_sensitivity: 0.0
     belt_torsion_to_rim_stiffness_n_rad: 0.0
-    belt_torsion_to_rim_damping_n_s_rad: 1.590053561092153
+    belt_torsion_to_rim_damping_n_s_rad: 1.5900535627980212
     belt_torsion_to_rim_pressure_sensitivity: 0.0
-    belt_torsion_to_rim_damping_pressure_sensitivity: -0.6436058018861492
-    belt_bending_to_rim_stiffness_n_rad: 1002.2042055142169
+    belt_torsion_to_rim_damping_pressure_sensitivity: -0.6436057734692253
+    belt_bending_to_rim_stiffness_n_rad: 1002.2044493685779
     belt_bending_to_rim_damping_n_s_rad: 0.0
-    belt_bending_to_rim_pressure_sensitivity: 1.4278967337447674
+    belt_bending_to_rim_pressure_sensitivity: 1.4278979816282078
     belt_bending_to_rim_damping_pressure_sensitivity: 0.0
     belt_extension_stiffness_n: 3478000.0
     belt_extension_pressure_sensitivity: 0.0
-    belt_in_plane_bending_stiffness_n_m2: 165.66133975757623
-    belt_in_plane_bending_pressure_sensitivity: 1.1133255547993721
+    belt_in_plane_bending_stiffness_n_m2: 165.66127630426925
+    belt_in_plane_bending_pressure_sensitivity: 1.113323896106044
     belt_out_of_plane_bending_stiffness_n_m2: 1246.5650770962964
     belt_out_of_plane_bending_pressure_sensitivity: -0.0
-    belt_torsion_stiffness_n_m2: 137.98281406353848
-    belt_torsion_pressure_sensitivity: -1.6268197100563406
+    belt_torsion_stiffness_n_m2: 137.98282788174032
+    belt_torsion_pressure_sensitivity: -1.6268170695571444
