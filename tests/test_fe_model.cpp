@@ -1389,15 +1389,16 @@ struct ShellRing {
   }
 };
 
-struct RingModes {
+// the ring inflated by Newton: its tangent and lumped mass there, for the modes
+struct InflatedRing {
   double stretch = 0.0;       // inflated radius / R0 (mean over the nodes)
   int newton_iterations = 0;
   fetire::SparseMatrix k;     // tangent at the inflated state
   VectorXd mass;
 };
 
-RingModes inflate_ring(const ShellRing& ring) {
-  RingModes out;
+InflatedRing inflate_ring(const ShellRing& ring) {
+  InflatedRing out;
   VectorXd x = ring.x_ref, g;
   Triplets h;
   const int nd = ring.dofs();
@@ -1430,7 +1431,7 @@ struct WaveProblem {
   Eigen::MatrixXcd coordinates;  // eigenvectors in M-orthonormal coordinates (columns)
   Eigen::VectorXd mass;          // diag(Phi^H M Phi)
 };
-WaveProblem wave_problem(const ShellRing& ring, const RingModes& s, int n) {
+WaveProblem wave_problem(const ShellRing& ring, const InflatedRing& s, int n) {
   using Complex = std::complex<double>;
   Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(ring.dofs(), 9);
   for (int j = 0; j < 3; ++j)
@@ -1452,7 +1453,7 @@ WaveProblem wave_problem(const ShellRing& ring, const RingModes& s, int n) {
 
 // omega^2 of the modes of wave number n whose shape is in-plane and the same on the three rows
 // (at least 99 % of the modal mass in uniform radial and tangential motion), ascending
-std::vector<double> in_plane_ring_modes(const ShellRing& ring, const RingModes& s, int n) {
+std::vector<double> in_plane_ring_modes(const ShellRing& ring, const InflatedRing& s, int n) {
   const WaveProblem w = wave_problem(ring, s, n);
   std::vector<double> out;
   for (int k = 0; k < 9; ++k) {
@@ -1494,7 +1495,7 @@ TEST(InflatedRing, FrequenciesOnAnElasticFoundationMatchRingTheory) {
   for (int n_circ : {60, 120, 240}) {
     ShellRing ring{n_circ, r0, b, p, kr, kt, kr, m, a, d, {}, {}, {}, {}, {}, {}};
     ring.build();
-    const RingModes s = inflate_ring(ring);
+    const InflatedRing s = inflate_ring(ring);
     EXPECT_LE(s.newton_iterations, 6);
     const double strain_ratio = (s.stretch - 1) / (theory.stretch() - 1);
     std::printf("N = %d: hoop strain %.4e, theory %.4e\n", n_circ, s.stretch - 1, theory.stretch() - 1);
