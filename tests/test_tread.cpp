@@ -218,6 +218,36 @@ TEST(TreadContact, DynamicTangentsMatchFiniteDifferences) {
   EXPECT_LT(relative_error(Eigen::MatrixXd(r0.stiffness), fd_q), 1e-5);
 }
 
+TEST(TreadContact, FoldedRateTangentIsStiffnessPlusFactorTimesDamping) {
+  // ContactOptions::rate_factor: the integrator's q_dot = q_dot_p + f (q - q_p) folds the rate
+  // tangent into the position tangent. Reference: the separate tangents (each checked against
+  // finite differences above) combined, K + f C; the same forces. Tolerance 1e-12 relative:
+  // the same products summed in another order (rounding only).
+  Pressed s(2.0);
+  s.pose.angular_velocity = Eigen::Vector3d(0.0, 3.0, 0.0);
+  s.pose.velocity = Eigen::Vector3d(0.9, 0.0, 0.0);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd v(s.q.size());
+  for (Eigen::Index k = 0; k < v.size(); ++k) v(k) = 0.01 * u(rng);
+  ContactOptions co;
+  co.time_step = 1e-3;
+  ContactResult first, separate, folded;
+  evaluate_contact(s.belt, s.tread, s.road, 0.0, s.pose, s.q, v, initial_tread_state(s.tread), co,
+                   first);
+  evaluate_contact(s.belt, s.tread, s.road, 1e-3, s.pose, s.q, v, first.state, co, separate);
+  ContactOptions fo = co;
+  fo.rate_factor = 0.5 / (0.25 * 1e-3);  // trapezoidal rule, h = 1 ms
+  evaluate_contact(s.belt, s.tread, s.road, 1e-3, s.pose, s.q, v, first.state, fo, folded);
+  ASSERT_GT(folded.elements_in_contact, 10);
+  EXPECT_EQ(folded.damping.nonZeros(), 0);
+  const Eigen::MatrixXd expected =
+      Eigen::MatrixXd(separate.stiffness) + fo.rate_factor * Eigen::MatrixXd(separate.damping);
+  EXPECT_LT(relative_error(Eigen::MatrixXd(folded.stiffness), expected), 1e-12);
+  EXPECT_LT((folded.force - separate.force).cwiseAbs().maxCoeff(),
+            1e-12 * separate.force.cwiseAbs().maxCoeff());
+}
+
 TEST(TreadContact, ProximityTestSkipsOnlyWhatCannotTouch) {
   // The rapid test must not change the result: the same evaluation on a road that reports no
   // bound (max_height = +infinity) gives the same forces.

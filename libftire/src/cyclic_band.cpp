@@ -15,6 +15,7 @@ CyclicBandSolver::CyclicBandSolver(int n, int half_bandwidth)
   rows_.assign(static_cast<std::size_t>(n_) * width_, 0.0);
   multipliers_.assign(static_cast<std::size_t>(n_) * w_, 0.0);
   pivots_.assign(static_cast<std::size_t>(n_), 0);
+  row_end_.assign(static_cast<std::size_t>(n_), 0);
   top_right_ = Eigen::MatrixXd::Zero(w_, w_);
   bottom_left_ = Eigen::MatrixXd::Zero(w_, w_);
 }
@@ -67,22 +68,30 @@ bool CyclicBandSolver::factorize() {
   // Gaussian elimination of the inner band A(w:n, w:n) with partial pivoting inside the band.
   // Row r of lu_ holds the columns r - w .. r + 2w; an interchange of rows k and p
   // (k <= p <= k + w) moves the columns k .. k + 2w, which both rows hold. Columns below w (the
-  // border) are never touched.
+  // border) are never touched. row_end_[r] is the last column row r can hold a nonzero in:
+  // r + w for a band row, more only where an interchange brought in a lower row's entries (the
+  // step matrices of the dynamic belt are dominated by their diagonal and are never
+  // interchanged), so U's work is w, not 2w, columns per row when nothing is interchanged.
   lu_ = rows_;
   const auto at = [&](int r, int c) -> double& {
     return lu_[static_cast<std::size_t>(r) * width_ + (c - r + w_)];
   };
+  for (int r = 0; r < n_; ++r) row_end_[static_cast<std::size_t>(r)] = std::min(n_ - 1, r + w_);
   for (int k = w; k < n_; ++k) {
     const int last = std::min(n_ - 1, k + w_);
     int p = k;
     for (int r = k + 1; r <= last; ++r)
       if (std::abs(at(r, k)) > std::abs(at(p, k))) p = r;
     pivots_[static_cast<std::size_t>(k)] = p;
-    const int c_end = std::min(n_ - 1, k + 2 * w_);
-    if (p != k)
-      for (int c = k; c <= c_end; ++c) std::swap(at(k, c), at(p, c));
+    if (p != k) {
+      const int swap_end = std::max(row_end_[static_cast<std::size_t>(k)],
+                                    row_end_[static_cast<std::size_t>(p)]);
+      for (int c = k; c <= swap_end; ++c) std::swap(at(k, c), at(p, c));
+      std::swap(row_end_[static_cast<std::size_t>(k)], row_end_[static_cast<std::size_t>(p)]);
+    }
     const double pivot = at(k, k);
     if (!(std::abs(pivot) > 0.0) || !std::isfinite(pivot)) return false;
+    const int c_end = row_end_[static_cast<std::size_t>(k)];
     for (int j = 1; k + j <= last; ++j) {
       const int r = k + j;
       const double mult = at(r, k) / pivot;
@@ -90,6 +99,8 @@ bool CyclicBandSolver::factorize() {
       at(r, k) = 0.0;
       if (mult == 0.0) continue;
       for (int c = k + 1; c <= c_end; ++c) at(r, c) -= mult * at(k, c);
+      int& end_r = row_end_[static_cast<std::size_t>(r)];
+      end_r = std::max(end_r, c_end);
     }
   }
   // X = A_inner^{-1} C (w right-hand sides), then the Schur complement S = D - R X.
@@ -115,10 +126,10 @@ void CyclicBandSolver::band_solve(Eigen::Ref<Eigen::VectorXd> b) const {
     for (int j = 1; k + j <= last; ++j)
       b(k + j - o) -= multipliers_[static_cast<std::size_t>(k) * w_ + (j - 1)] * bk;
   }
-  // backward: U has the diagonal and 2w superdiagonals
+  // backward: U has the diagonal and up to 2w superdiagonals (row_end_)
   for (int k = n_ - 1; k >= o; --k) {
     double s = b(k - o);
-    const int c_end = std::min(n_ - 1, k + 2 * w_);
+    const int c_end = row_end_[static_cast<std::size_t>(k)];
     for (int c = k + 1; c <= c_end; ++c) s -= at(k, c) * b(c - o);
     b(k - o) = s / at(k, k);
   }
@@ -128,23 +139,34 @@ void CyclicBandSolver::band_solve_block(Eigen::MatrixXd& b) const {
   // the same as band_solve on every column, row by row so that the inner loops run over the
   // right-hand sides (contiguous in a row-major copy)
   const int o = w_;
+  const int nc = static_cast<int>(b.cols());
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x = b;
   const auto at = [&](int r, int c) {
     return lu_[static_cast<std::size_t>(r) * width_ + (c - r + w_)];
   };
+  const auto row = [&](int k) { return x.data() + static_cast<std::ptrdiff_t>(k - o) * nc; };
   for (int k = o; k < n_; ++k) {
     const int p = pivots_[static_cast<std::size_t>(k)];
     if (p != k) x.row(k - o).swap(x.row(p - o));
     const int last = std::min(n_ - 1, k + w_);
+    const double* xk = row(k);
     for (int j = 1; k + j <= last; ++j) {
       const double mult = multipliers_[static_cast<std::size_t>(k) * w_ + (j - 1)];
-      if (mult != 0.0) x.row(k + j - o) -= mult * x.row(k - o);
+      if (mult == 0.0) continue;
+      double* xr = row(k + j);
+      for (int c = 0; c < nc; ++c) xr[c] -= mult * xk[c];
     }
   }
   for (int k = n_ - 1; k >= o; --k) {
-    const int c_end = std::min(n_ - 1, k + 2 * w_);
-    for (int c = k + 1; c <= c_end; ++c) x.row(k - o) -= at(k, c) * x.row(c - o);
-    x.row(k - o) /= at(k, k);
+    const int c_end = row_end_[static_cast<std::size_t>(k)];
+    double* xk = row(k);
+    for (int c = k + 1; c <= c_end; ++c) {
+      const double u = at(k, c);
+      const double* xc = row(c);
+      for (int i = 0; i < nc; ++i) xk[i] -= u * xc[i];
+    }
+    const double inv = 1.0 / at(k, k);
+    for (int i = 0; i < nc; ++i) xk[i] *= inv;
   }
   b = x;
 }

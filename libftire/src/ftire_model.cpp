@@ -190,6 +190,8 @@ bool FTireSimulation::advance(double hs, int depth, FTireStepSummary& summary,
   load.velocity = b.velocity + hs * b.acceleration;
   ContactOptions predict;
   predict.time_step = hs;
+  // the step's velocity is linear in its position about this predictor: one folded tangent
+  predict.rate_factor = integrator_->velocity_per_position(hs);
   ContactResult& predicted = predicted_;  // a member: its buffers are reused
   evaluate_contact(model_.belt(), model_.tread(), road_, t1, k.pose, load.position, load.velocity,
                    state_.tread, predict, predicted);

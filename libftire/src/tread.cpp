@@ -138,40 +138,52 @@ Reduced reduced_jacobian(const Station& st, const TreadElement& e, const Offset&
 //   hess_m phi = -(F n^T + n F^T) / r^2 - phi (I - 3 n n^T) / r^2,
 // and F . X = F . P + eta cos(beta) F_y + a phi. T carries the dn weights, beta and kappa the n
 // weights, so the blocks are (dn-pos, dn-pos) a hess_T, (dn-pos, n-beta) da/dbeta grad_T,
-// (dn-pos, n-kappa) c_kappa grad_T (and their transposes), (n-beta, n-beta) d2(F.X)/dbeta^2.
-Reduced10 reduced_geometric_stiffness(const Station& st, const TreadElement& e, const Offset& o,
-                                      const Eigen::Vector3d& f) {
+// (dn-pos, n-kappa) c_kappa grad_T (and their transposes), (n-beta, n-beta) d2(F.X)/dbeta^2
+// with da/dbeta = eta cos(beta) and d2(F.X)/dbeta^2 = -eta (cos(beta) F_y + sin(beta) phi).
+// Every block is linear in F with one of the element's factors a, eta, c_kappa, so the sum over
+// a station's elements needs only the three weighted force sums F_a = sum a F, F_eta =
+// sum eta F, F_c = sum c_kappa F (rim frame).
+Reduced10 reduced_geometric_stiffness(const Station& st, const Eigen::Vector3d& f_a,
+                                      const Eigen::Vector3d& f_eta, const Eigen::Vector3d& f_c) {
   const Eigen::Matrix3d s = normal_map();
   const double r = st.m_norm;
-  const double phi = f.dot(st.normal);
-  const Eigen::Vector3d grad_t = s.transpose() * ((f - phi * st.normal) / r);
+  const auto grad_t = [&](const Eigen::Vector3d& f) -> Eigen::Vector3d {
+    return s.transpose() * ((f - f.dot(st.normal) * st.normal) / r);
+  };
+  const double phi_a = f_a.dot(st.normal);
   const Eigen::Matrix3d hess_m =
-      (-(f * st.normal.transpose() + st.normal * f.transpose()) -
-       phi * (Eigen::Matrix3d::Identity() - 3.0 * st.normal * st.normal.transpose())) /
+      (-(f_a * st.normal.transpose() + st.normal * f_a.transpose()) -
+       phi_a * (Eigen::Matrix3d::Identity() - 3.0 * st.normal * st.normal.transpose())) /
       (r * r);
-  const double da_dbeta = e.eta * st.cos_beta;
-  const double d2_beta = -e.eta * st.cos_beta * f.y() - e.eta * st.sin_beta * phi;
+  const Eigen::Vector3d g_beta = st.cos_beta * grad_t(f_eta), g_kappa = grad_t(f_c);
   Reduced10 g = Reduced10::Zero();
-  g.block<3, 3>(5, 5) = o.a * s.transpose() * hess_m * s;
-  g.block<3, 1>(5, kBeltTorsion) = da_dbeta * grad_t;
-  g.block<1, 3>(kBeltTorsion, 5) = da_dbeta * grad_t.transpose();
-  g.block<3, 1>(5, kBeltBending) = o.c_kappa * grad_t;
-  g.block<1, 3>(kBeltBending, 5) = o.c_kappa * grad_t.transpose();
-  g(kBeltTorsion, kBeltTorsion) = d2_beta;
+  g.block<3, 3>(5, 5) = s.transpose() * hess_m * s;
+  g.block<3, 1>(5, kBeltTorsion) = g_beta;
+  g.block<1, 3>(kBeltTorsion, 5) = g_beta.transpose();
+  g.block<3, 1>(5, kBeltBending) = g_kappa;
+  g.block<1, 3>(kBeltBending, 5) = g_kappa.transpose();
+  g(kBeltTorsion, kBeltTorsion) = -st.cos_beta * f_eta.y() - st.sin_beta * f_eta.dot(st.normal);
   return g;
 }
 
-// blk += W^T m W: block (a, b) = sum over the weights u, v in {n, dn} of u_a v_b m_uv.
+// blk += W^T m W: block (a, b) = sum over the weights u, v in {n, dn} of u_a v_b m_uv. The
+// reduced m has zero rows and columns 8 and 9 (R's last two columns vanish), and
+// block (a, b) = n_a (n_b m_00 + dn_b m_01) + dn_a (n_b m_10 + dn_b m_11): the bracketed
+// 5 x 5 and 3 x 5 matrices once per b.
 void add_expanded(const Station& st, const Reduced10& m, Local20& blk) {
-  for (int a = 0; a < 4; ++a) {
-    const double wa[2] = {st.n[a], st.dn[a]};
-    for (int b = 0; b < 4; ++b) {
-      const double wb[2] = {st.n[b], st.dn[b]};
-      blk.block<5, 5>(5 * a, 5 * b) +=
-          (wa[0] * wb[0]) * m.block<5, 5>(0, 0) + (wa[0] * wb[1]) * m.block<5, 5>(0, 5) +
-          (wa[1] * wb[0]) * m.block<5, 5>(5, 0) + (wa[1] * wb[1]) * m.block<5, 5>(5, 5);
-    }
+  Eigen::Matrix<double, 5, 5> p[4];
+  Eigen::Matrix<double, 3, 5> r[4];
+  for (int b = 0; b < 4; ++b) {
+    p[b] = st.n[b] * m.block<5, 5>(0, 0);
+    p[b].leftCols<3>() += st.dn[b] * m.block<5, 3>(0, 5);
+    r[b] = st.n[b] * m.block<3, 5>(5, 0);
+    r[b].leftCols<3>() += st.dn[b] * m.block<3, 3>(5, 5);
   }
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      blk.block<5, 5>(5 * a, 5 * b) += st.n[a] * p[b];
+      blk.block<3, 5>(5 * a, 5 * b) += st.dn[a] * r[b];
+    }
 }
 
 }  // namespace
@@ -271,7 +283,9 @@ TreadModel::TreadModel(const BeltModel& belt, const TreadParameters& parameters,
   const double arc = (belt.radius() + p.surface_height) * belt.angle_step() / per;
   const double omega = 2.0 * kPi * p.damping_frequency;
   elements_.reserve(static_cast<std::size_t>(n_nodes) * per * p.lines);
+  segment_begin_.reserve(static_cast<std::size_t>(n_nodes) + 1);
   for (int i = 0; i < n_nodes; ++i) {
+    segment_begin_.push_back(static_cast<int>(elements_.size()));
     for (int j = 0; j < per; ++j) {
       for (int l = 0; l < p.lines; ++l) {
         TreadElement e;
@@ -300,6 +314,7 @@ TreadModel::TreadModel(const BeltModel& belt, const TreadParameters& parameters,
       }
     }
   }
+  segment_begin_.push_back(static_cast<int>(elements_.size()));
 }
 
 TreadState initial_tread_state(const TreadModel& tread) {
@@ -328,8 +343,8 @@ Eigen::Matrix<double, 20, 20> tread_geometric_stiffness(const BeltModel& belt,
                                                         const Eigen::Vector3d& f) {
   const Station st = station_kinematics(belt, element, q);
   Local20 g = Local20::Zero();
-  add_expanded(st, reduced_geometric_stiffness(st, element, element_offset(belt, st, element), f),
-               g);
+  const Offset o = element_offset(belt, st, element);
+  add_expanded(st, reduced_geometric_stiffness(st, o.a * f, element.eta * f, o.c_kappa * f), g);
   return g;
 }
 
@@ -343,11 +358,14 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
   out.force.setZero(n_dof);
   // Reused buffers: only the entries still marked in contact need resetting (a fresh 20k-element
   // state per call cost more than the contact itself, mostly in page faults).
-  if (out.state.elements.size() != elements.size())
+  if (out.state.elements.size() != elements.size()) {
     out.state.elements.assign(elements.size(), TreadElementState{});
-  else
-    for (TreadElementState& s : out.state.elements)
-      if (s.in_contact) s = TreadElementState{};
+  } else {
+    for (const int idx : out.contact_indices)
+      if (idx >= 0 && static_cast<std::size_t>(idx) < elements.size())
+        out.state.elements[static_cast<std::size_t>(idx)] = TreadElementState{};
+  }
+  out.contact_indices.clear();
   out.total_force.setZero();
   out.total_moment.setZero();
   out.elements_in_contact = out.elements_sliding = out.elements_tested = 0;
@@ -395,19 +413,49 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
     near[static_cast<std::size_t>(i)] = lowest <= bound;
   }
 
-  // The current station: its kinematics, its elements' summed generalized forces R^T F and
-  // tangents R^T K R (+ geometric), and the station rates sum n_a q_dot_a, sum dn_a q_dot_a.
+  // The current station: its kinematics and its elements' sums. With the station's
+  // M = [I | u | n | D] (3 x 8, rim frame; u = -sin(beta) e_y + cos(beta) n, D = dn/dT) an
+  // element's reduced Jacobian is R = M diag(1, 1, 1, eta, c_kappa, a, a, a) in its first eight
+  // columns (the last two are zero), so with the element weights w = (1, eta, c_kappa, a):
+  //   R^T F            = [F_1; u . F_eta; n . F_c; D^T F_a; 0; 0],  F_w = sum w F (rim frame),
+  //   sum R^T K_rim R  = [M_g^T Q^T (sum w_g w_h K_w) Q M_h]  per pair of weight groups g, h,
+  // K_w the element's world tangent (K_rim = Q^T K_w Q). Per element that is ten weighted 3 x 3
+  // sums instead of a 10 x 10 product; the products with M happen once per station.
+  constexpr int kWeights = 4, kPairs = 10;
+  const auto pair_index = [](int g, int h) {
+    if (g > h) std::swap(g, h);
+    return g * kWeights - g * (g - 1) / 2 + (h - g);  // (0,0)=0 .. (3,3)=9
+  };
   Station st;
   int st_segment = -1;
   double st_s = -1.0;
   bool st_touched = false, st_rates = false;
-  Eigen::Matrix<double, 10, 1> st_force;
-  Reduced10 st_k, st_c;
+  Eigen::Vector3d f_sum[kWeights];
+  Eigen::Matrix3d k_sum[kPairs], c_sum[kPairs];
   Eigen::Matrix<double, 5, 1> qd_n = Eigen::Matrix<double, 5, 1>::Zero(), qd_dn = qd_n;
-  const bool dynamic_tangent = options.with_jacobians && !quasi_static;
+  // the rate tangent on its own, or folded into the position tangent (rate_factor)
+  const bool rate_tangent = options.with_jacobians && !quasi_static;
+  const bool dynamic_tangent = rate_tangent && !(options.rate_factor > 0.0);
+  const double fold = rate_tangent && !dynamic_tangent ? options.rate_factor : 0.0;
+  // world-frame columns Q M of the station and the reduced 10 x 10 of a sum set
+  constexpr int kGroup[8] = {0, 0, 0, 1, 2, 3, 3, 3};
+  Eigen::Matrix<double, 3, 8> mw;
+  const auto reduced_tangent = [&](const Eigen::Matrix3d* sums, Reduced10& out10) {
+    Eigen::Matrix<double, 3, 8> y[kWeights];  // y_g(:, j) = W(g, group j) Q M(:, j)
+    for (int g = 0; g < kWeights; ++g)
+      for (int j = 0; j < 8; ++j) y[g].col(j) = sums[pair_index(g, kGroup[j])] * mw.col(j);
+    out10.setZero();
+    for (int i = 0; i < 8; ++i) out10.block<1, 8>(i, 0) = mw.col(i).transpose() * y[kGroup[i]];
+  };
   const auto flush_station = [&]() {
     if (!st_touched) return;
     st_touched = false;
+    Eigen::Matrix<double, 10, 1> st_force = Eigen::Matrix<double, 10, 1>::Zero();
+    const Eigen::Vector3d u = -st.sin_beta * Eigen::Vector3d::UnitY() + st.cos_beta * st.normal;
+    st_force.head<3>() = f_sum[0];
+    st_force(kBeltTorsion) = u.dot(f_sum[1]);
+    st_force(kBeltBending) = st.normal.dot(f_sum[2]);
+    st_force.segment<3>(5) = st.dn_dt.transpose() * f_sum[3];
     for (int a = 0; a < 4; ++a)
       out.force.segment<5>(kBeltDofPerNode * st.nodes[a]) +=
           st.n[a] * st_force.head<5>() + st.dn[a] * st_force.tail<5>();
@@ -419,174 +467,193 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       blk.k.setZero();
       blk.c.setZero();
     }
-    add_expanded(st, st_k, blocks.back().k);
-    if (dynamic_tangent) add_expanded(st, st_c, blocks.back().c);
+    mw.leftCols<3>() = rot;
+    mw.col(3) = rot * u;
+    mw.col(4) = rot * st.normal;
+    mw.rightCols<3>() = rot * st.dn_dt;
+    Reduced10 red;
+    reduced_tangent(k_sum, red);
+    red += reduced_geometric_stiffness(st, f_sum[3], f_sum[1], f_sum[2]);
+    add_expanded(st, red, blocks.back().k);
+    if (dynamic_tangent) {
+      reduced_tangent(c_sum, red);
+      add_expanded(st, red, blocks.back().c);
+    }
   };
 
-  for (std::size_t idx = 0; idx < elements.size(); ++idx) {
-    const TreadElement& e = elements[idx];
-    if (!near[static_cast<std::size_t>(e.segment)]) continue;
-    ++out.elements_tested;
-    if (e.segment != st_segment || e.s != st_s) {
-      flush_station();
-      st = station_kinematics(belt, e, q);
-      st_segment = e.segment;
-      st_s = e.s;
-      st_rates = false;
-      st_force.setZero();
-      st_k.setZero();
-      st_c.setZero();
-    }
-    // position first; the Jacobian only for elements that touch
-    const Offset off = element_offset(belt, st, e);
-    const Eigen::Vector3d x_local = element_position(st, e, off);
-    const Eigen::Vector3d xw = rim.position + rot * x_local;
-    const double spacing = tread.parameters().plane_spacing;
-    // the plane height is the mean of three heights within +-spacing: above their bound, no touch
-    if (xw.z() > road.max_height(xw.x() - spacing, xw.x() + spacing, xw.y() - spacing,
-                                 xw.y() + spacing, t))
-      continue;
-    const RoadPlane plane = tangent_plane(road, xw.x(), xw.y(), t, spacing);
-    const Eigen::Vector3d& nr = plane.normal;
-    const double penetration = nr.z() * (plane.height_m - xw.z());
-    if (!(penetration > 0.0)) continue;
-    const Reduced jr = reduced_jacobian(st, e, off);
-
-    // local velocity: X_dot = J q_dot = R W q_dot in the rim frame
-    if (!st_rates) {
-      st_rates = true;
-      qd_n.setZero();
-      qd_dn.setZero();
-      for (int a = 0; a < 4; ++a) {
-        qd_n += st.n[a] * v.segment<5>(kBeltDofPerNode * st.nodes[a]);
-        qd_dn += st.dn[a] * v.segment<5>(kBeltDofPerNode * st.nodes[a]);
+  for (int seg = 0; seg < n_nodes; ++seg) {
+    if (!near[static_cast<std::size_t>(seg)]) continue;
+    for (int element_index = tread.segment_begin(seg); element_index < tread.segment_begin(seg + 1);
+         ++element_index) {
+      const std::size_t idx = static_cast<std::size_t>(element_index);
+      const TreadElement& e = elements[idx];
+      ++out.elements_tested;
+      if (e.segment != st_segment || e.s != st_s) {
+        flush_station();
+        st = station_kinematics(belt, e, q);
+        st_segment = e.segment;
+        st_s = e.s;
+        st_rates = false;
+        for (Eigen::Vector3d& f : f_sum) f.setZero();
+        if (options.with_jacobians)
+          for (int p = 0; p < kPairs; ++p) {
+            k_sum[p].setZero();
+            c_sum[p].setZero();
+          }
       }
-    }
-    const Eigen::Vector3d x_dot = jr.leftCols<5>() * qd_n + jr.rightCols<5>() * qd_dn;
-    const RoadSample sample = road.sample(xw.x(), xw.y(), t);
-    const Eigen::Vector3d xw_dot =
-        quasi_static ? Eigen::Vector3d::Zero().eval()
-                     : (rim.velocity + omega_x * (rot * x_local) + rot * x_dot).eval();
-    const Eigen::Vector3d vs = quasi_static ? Eigen::Vector3d::Zero().eval()
-                                            : sample.surface_velocity_mps;
-    const double penetration_rate = -nr.dot(xw_dot - vs);
-    const double cn = quasi_static ? 0.0 : e.normal_damping;
-    double fn = e.normal_stiffness * penetration + cn * penetration_rate;
-    Eigen::RowVector3d dfn_dx = -e.normal_stiffness * nr.transpose();
-    Eigen::RowVector3d dfn_dv = -cn * nr.transpose();
-    if (fn <= 0.0) {  // separating faster than the rubber recovers: touching, no force
-      // the spring's energy k_n delta^2 / 2 falls while no force does work: a loss of the law
-      if (!quasi_static)
-        out.clipped_normal_power +=
-            e.normal_stiffness * penetration * std::max(0.0, -penetration_rate);
-      fn = 0.0;
-      dfn_dx.setZero();
-      dfn_dv.setZero();
-    } else {
-      out.damping_power += cn * penetration_rate * penetration_rate;  // normal damper
-    }
+      // position first; the Jacobian only for elements that touch
+      const Offset off = element_offset(belt, st, e);
+      const Eigen::Vector3d x_local = element_position(st, e, off);
+      const Eigen::Vector3d xw = rim.position + rot * x_local;
+      const double spacing = tread.parameters().plane_spacing;
+      // the plane height is the mean of three heights within +-spacing: above their bound, no touch
+      if (xw.z() > road.max_height(xw.x() - spacing, xw.x() + spacing, xw.y() - spacing,
+                                   xw.y() + spacing, t))
+        continue;
+      const RoadPlane plane = tangent_plane(road, xw.x(), xw.y(), t, spacing);
+      const Eigen::Vector3d& nr = plane.normal;
+      const double penetration = nr.z() * (plane.height_m - xw.z());
+      if (!(penetration > 0.0)) continue;
+      const Reduced jr = reduced_jacobian(st, e, off);
 
-    // tangent-plane basis: road x projected, and n x t1
-    Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - nr.x() * nr;
-    t1.normalize();
-    const Eigen::Vector3d t2 = nr.cross(t1);
-    Eigen::Matrix<double, 3, 2> basis;
-    basis.col(0) = t1;
-    basis.col(1) = t2;
+      // local velocity: X_dot = J q_dot = R W q_dot in the rim frame
+      if (!st_rates) {
+        st_rates = true;
+        qd_n.setZero();
+        qd_dn.setZero();
+        for (int a = 0; a < 4; ++a) {
+          qd_n += st.n[a] * v.segment<5>(kBeltDofPerNode * st.nodes[a]);
+          qd_dn += st.dn[a] * v.segment<5>(kBeltDofPerNode * st.nodes[a]);
+        }
+      }
+      const Eigen::Vector3d x_dot = jr.leftCols<5>() * qd_n + jr.rightCols<5>() * qd_dn;
+      const RoadSample sample = road.sample(xw.x(), xw.y(), t);
+      const Eigen::Vector3d xw_dot =
+          quasi_static ? Eigen::Vector3d::Zero().eval()
+                       : (rim.velocity + omega_x * (rot * x_local) + rot * x_dot).eval();
+      const Eigen::Vector3d vs = quasi_static ? Eigen::Vector3d::Zero().eval()
+                                              : sample.surface_velocity_mps;
+      const double penetration_rate = -nr.dot(xw_dot - vs);
+      const double cn = quasi_static ? 0.0 : e.normal_damping;
+      double fn = e.normal_stiffness * penetration + cn * penetration_rate;
+      Eigen::RowVector3d dfn_dx = -e.normal_stiffness * nr.transpose();
+      Eigen::RowVector3d dfn_dv = -cn * nr.transpose();
+      if (fn <= 0.0) {  // separating faster than the rubber recovers: touching, no force
+        // the spring's energy k_n delta^2 / 2 falls while no force does work: a loss of the law
+        if (!quasi_static)
+          out.clipped_normal_power +=
+              e.normal_stiffness * penetration * std::max(0.0, -penetration_rate);
+        fn = 0.0;
+        dfn_dx.setZero();
+        dfn_dv.setZero();
+      } else {
+        out.damping_power += cn * penetration_rate * penetration_rate;  // normal damper
+      }
 
-    const TreadElementState& prev = previous.elements[idx];
-    // An element touching down in this step is anchored where it touched down: it penetrated
-    // over tau = min(h, delta / delta_dot) before the end of the step, so its tip sits at
-    // p - (p_dot - v_road) tau, and the stick/slip update takes it from there (its slip limit
-    // applies at once). Anchoring it where it is at the end of the step would drop that shear
-    // and bias the force by about k_t v_rel h / 2 per element: a first-order error in h.
-    // The tip then depends on the rates, not on q: its position tangent is zero and its rate
-    // tangent -k_t tau while it sticks. A quasi-static step has no rates: tau = 0, no shear.
-    const bool touch_down = !prev.in_contact;
-    double tau = 0.0;
-    StickSlipResult ssr;
-    StickSlipInput in;
-    in.position = basis.transpose() * xw;
-    in.velocity = basis.transpose() * xw_dot;
-    in.surface_velocity = basis.transpose() * vs;
-    StickSlipState ss;
-    if (touch_down) {
-      if (!quasi_static)
-        tau = penetration_rate > 0.0 ? std::min(dt, penetration / penetration_rate) : dt;
-      ss.anchor = in.position - (in.velocity - in.surface_velocity) * tau - in.surface_velocity * dt;
-      ss.sticking = true;
-    } else {
-      ss.anchor = basis.transpose() * prev.anchor;
-      ss.sticking = prev.sticking;
-    }
-    if (touch_down && quasi_static) {
-      ssr.state.anchor = in.position;
-      ssr.state.sticking = true;
-    } else {
-      in.normal_force = fn;
-      in.contact_pressure = fn / e.area;
-      in.time_step = dt;
-      in.friction_scale = sample.friction_scale;
-      StickSlipElement se;
-      se.shear_stiffness = e.shear_stiffness;
-      // Where mu falls with speed the shear damper must hold the massless tip (friction.h,
-      // c_t > F_n max(-dmu/dv)); the floor uses the last step's normal force (the current one
-      // at touch-down) so that it is constant within the step.
-      se.shear_damping =
-          quasi_static ? 0.0
-                       : std::max(e.shear_damping,
-                                  1.5 * minimum_shear_damping(tread.friction(),
-                                                              touch_down ? fn : prev.normal_force,
-                                                              sample.friction_scale));
-      ssr = stick_slip_update(tread.friction(), se, ss, in);
-      // shear damper power: its rate is the base's velocity less the tip's, v_road + s
-      const Eigen::Vector2d rate = in.velocity - in.surface_velocity - ssr.slip_velocity;
-      out.damping_power += se.shear_damping * rate.squaredNorm();
+      // tangent-plane basis: road x projected, and n x t1
+      Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - nr.x() * nr;
+      t1.normalize();
+      const Eigen::Vector3d t2 = nr.cross(t1);
+      Eigen::Matrix<double, 3, 2> basis;
+      basis.col(0) = t1;
+      basis.col(1) = t2;
+
+      const TreadElementState& prev = previous.elements[idx];
+      // An element touching down in this step is anchored where it touched down: it penetrated
+      // over tau = min(h, delta / delta_dot) before the end of the step, so its tip sits at
+      // p - (p_dot - v_road) tau, and the stick/slip update takes it from there (its slip limit
+      // applies at once). Anchoring it where it is at the end of the step would drop that shear
+      // and bias the force by about k_t v_rel h / 2 per element: a first-order error in h.
+      // The tip then depends on the rates, not on q: its position tangent is zero and its rate
+      // tangent -k_t tau while it sticks. A quasi-static step has no rates: tau = 0, no shear.
+      const bool touch_down = !prev.in_contact;
+      double tau = 0.0;
+      StickSlipResult ssr;
+      StickSlipInput in;
+      in.position = basis.transpose() * xw;
+      in.velocity = basis.transpose() * xw_dot;
+      in.surface_velocity = basis.transpose() * vs;
+      StickSlipState ss;
       if (touch_down) {
-        ssr.df_dp.setZero();
-        if (ssr.state.sticking) ssr.df_dv -= e.shear_stiffness * tau * Eigen::Matrix2d::Identity();
+        if (!quasi_static)
+          tau = penetration_rate > 0.0 ? std::min(dt, penetration / penetration_rate) : dt;
+        ss.anchor =
+            in.position - (in.velocity - in.surface_velocity) * tau - in.surface_velocity * dt;
+        ss.sticking = true;
+      } else {
+        ss.anchor = basis.transpose() * prev.anchor;
+        ss.sticking = prev.sticking;
       }
-    }
+      if (touch_down && quasi_static) {
+        ssr.state.anchor = in.position;
+        ssr.state.sticking = true;
+      } else {
+        in.normal_force = fn;
+        in.contact_pressure = fn / e.area;
+        in.time_step = dt;
+        in.friction_scale = sample.friction_scale;
+        StickSlipElement se;
+        se.shear_stiffness = e.shear_stiffness;
+        // Where mu falls with speed the shear damper must hold the massless tip (friction.h,
+        // c_t > F_n max(-dmu/dv)); the floor uses the last step's normal force (the current one
+        // at touch-down) so that it is constant within the step.
+        se.shear_damping =
+            quasi_static ? 0.0
+                         : std::max(e.shear_damping,
+                                    1.5 * minimum_shear_damping(tread.friction(),
+                                                                touch_down ? fn : prev.normal_force,
+                                                                sample.friction_scale));
+        ssr = stick_slip_update(tread.friction(), se, ss, in);
+        // shear damper power: its rate is the base's velocity less the tip's, v_road + s
+        const Eigen::Vector2d rate = in.velocity - in.surface_velocity - ssr.slip_velocity;
+        out.damping_power += se.shear_damping * rate.squaredNorm();
+        if (touch_down) {
+          ssr.df_dp.setZero();
+          if (ssr.state.sticking)
+            ssr.df_dv -= e.shear_stiffness * tau * Eigen::Matrix2d::Identity();
+        }
+      }
 
-    TreadElementState& now = out.state.elements[idx];
-    now.in_contact = true;
-    now.sticking = ssr.state.sticking;
-    now.normal_force = fn;
-    now.anchor = xw + basis * (ssr.state.anchor - in.position);
+      TreadElementState& now = out.state.elements[idx];
+      now.in_contact = true;
+      now.sticking = ssr.state.sticking;
+      now.normal_force = fn;
+      now.anchor = xw + basis * (ssr.state.anchor - in.position);
+      out.contact_indices.push_back(element_index);
 
-    const Eigen::Vector3d fw = fn * nr + basis * ssr.force;
-    const Eigen::Vector3d f_rim = rot.transpose() * fw;
-    st_force.noalias() += jr.transpose() * f_rim;
-    st_touched = true;
+      const Eigen::Vector3d fw = fn * nr + basis * ssr.force;
+      const Eigen::Vector3d f_rim = rot.transpose() * fw;
+      const double w[kWeights] = {1.0, e.eta, off.c_kappa, off.a};
+      for (int g = 0; g < kWeights; ++g) f_sum[g] += w[g] * f_rim;
+      st_touched = true;
 
-    out.total_force += fw;
-    out.total_moment += (xw - rim.position).cross(fw);
-    ++out.elements_in_contact;
-    if (!ssr.state.sticking) ++out.elements_sliding;
-    out.contact_area += e.area;
-    out.peak_pressure = std::max(out.peak_pressure, fn / e.area);
-    out.friction_power += ssr.friction_power;
-    out.patch_min = out.patch_min.cwiseMin(xw.head<2>());
-    out.patch_max = out.patch_max.cwiseMax(xw.head<2>());
+      out.total_force += fw;
+      out.total_moment += (xw - rim.position).cross(fw);
+      ++out.elements_in_contact;
+      if (!ssr.state.sticking) ++out.elements_sliding;
+      out.contact_area += e.area;
+      out.peak_pressure = std::max(out.peak_pressure, fn / e.area);
+      out.friction_power += ssr.friction_power;
+      out.patch_min = out.patch_min.cwiseMin(xw.head<2>());
+      out.patch_max = out.patch_max.cwiseMax(xw.head<2>());
 
-    if (!options.with_jacobians) continue;
-    // world tangents: dF_w/dX_w and dF_w/dX_w_dot
-    const Eigen::Matrix3d kw = nr * dfn_dx +
-                               basis * (ssr.df_dp * basis.transpose() + ssr.df_dfn * dfn_dx);
-    const Eigen::Matrix3d cw = nr * dfn_dv +
-                               basis * (ssr.df_dv * basis.transpose() + ssr.df_dfn * dfn_dv);
-    // rim frame: X_w = c + Q X, X_w_dot = c_dot + omega x (Q X) + Q X_dot
-    const Eigen::Matrix3d k_rim = rot.transpose() * (kw * rot + cw * omega_x * rot);
-    const Eigen::Matrix3d c_rim = rot.transpose() * cw * rot;
-    // The term d(J q_dot)/dq of the rate is left out of the tangent (it vanishes at rest and is
-    // of the order of the belt's deformation rate, not the rolling speed).
-    // small fixed-size products, coefficient by coefficient (no GEMM kernel set-up)
-    const Reduced kj = k_rim.lazyProduct(jr);
-    st_k.noalias() += jr.transpose().lazyProduct(kj);
-    st_k += reduced_geometric_stiffness(st, e, off, f_rim);
-    if (dynamic_tangent) {
-      const Reduced cj = c_rim.lazyProduct(jr);
-      st_c.noalias() += jr.transpose().lazyProduct(cj);
+      if (!options.with_jacobians) continue;
+      // world tangents: dF_w/dX_w and dF_w/dX_w_dot
+      const Eigen::Matrix3d kw = nr * dfn_dx +
+                                 basis * (ssr.df_dp * basis.transpose() + ssr.df_dfn * dfn_dx);
+      const Eigen::Matrix3d cw = nr * dfn_dv +
+                                 basis * (ssr.df_dv * basis.transpose() + ssr.df_dfn * dfn_dv);
+      // rim frame: X_w = c + Q X, X_w_dot = c_dot + omega x (Q X) + Q X_dot, so
+      // K_rim = Q^T (K_w + C_w [omega x]) Q and C_rim = Q^T C_w Q. The term d(J q_dot)/dq of the
+      // rate is left out of the tangent (it vanishes at rest and is of the order of the belt's
+      // deformation rate, not the rolling speed).
+      const Eigen::Matrix3d k_world = kw + cw * omega_x + fold * cw;
+      for (int g = 0; g < kWeights; ++g)
+        for (int h = g; h < kWeights; ++h) {
+          const int p = pair_index(g, h);
+          k_sum[p] += (w[g] * w[h]) * k_world;
+          if (dynamic_tangent) c_sum[p] += (w[g] * w[h]) * cw;
+        }
     }
   }
   flush_station();

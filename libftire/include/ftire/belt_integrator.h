@@ -100,6 +100,12 @@ class BeltIntegrator {
   BeltStepSummary step(BeltState& state, const BeltConditions& conditions_at_end, double h,
                        const LinearizedLoad* load);
 
+  /// dv/dq [1/s] within a step of length h: the end velocity is v_p + gamma / (beta h) (q - q_p)
+  /// about the constant-acceleration predictor q_p = q0 + h v0 + h^2 a0 / 2, v_p = v0 + h a0,
+  /// exactly (Newmark's update is linear in q). A load linearized about (q_p, v_p) may fold its
+  /// damping into its stiffness with this factor.
+  double velocity_per_position(double h) const { return gamma_ / (beta_ * h); }
+
   /// The force f of the last accepted state [N, N m] (with the external load, if any).
   const Eigen::VectorXd& force() const { return f0_; }
   const BeltForces& last_evaluation() const { return eval_; }

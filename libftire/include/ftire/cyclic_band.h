@@ -62,6 +62,7 @@ class CyclicBandSolver {
   std::vector<double> rows_, lu_;
   std::vector<double> multipliers_;  // l(k, j), j = 1..w
   std::vector<int> pivots_;
+  std::vector<int> row_end_;  // last column of U's row r that can be nonzero
   Eigen::MatrixXd top_right_, bottom_left_;  // C_tr (w x w), C_bl (w x w)
   Eigen::MatrixXd d_, r_;  // the border's D (w x w) and R (w x (n - w))
   Eigen::MatrixXd x_;      // A_in^{-1} C ((n - w) x w)

@@ -109,6 +109,10 @@ class TreadModel {
   const TreadParameters& parameters() const { return parameters_; }
   const std::vector<TreadElement>& elements() const { return elements_; }
   int element_count() const { return static_cast<int>(elements_.size()); }
+  /// The elements of segment i are [segment_begin(i), segment_begin(i + 1)) (ordered by
+  /// segment, then station, then line), i = 0..N; the contact processor visits only the
+  /// segments its proximity test keeps.
+  int segment_begin(int i) const { return segment_begin_[static_cast<std::size_t>(i)]; }
   const FrictionLaw& friction() const { return friction_; }
   /// [m] the largest |eta| of an element
   double max_lateral() const { return max_lateral_; }
@@ -118,6 +122,7 @@ class TreadModel {
  private:
   TreadParameters parameters_;
   std::vector<TreadElement> elements_;
+  std::vector<int> segment_begin_;  // N + 1 offsets into elements_
   FrictionLaw friction_;
   double max_lateral_ = 0.0, max_height_ = 0.0;
 };
@@ -153,6 +158,9 @@ struct ContactResult {
   Eigen::SparseMatrix<double> stiffness;  ///< d force / d q (when requested)
   Eigen::SparseMatrix<double> damping;    ///< d force / d q_dot (when requested)
   TreadState state;                       ///< element states at the end of the step
+  /// indices of the elements in contact (ascending); the next evaluation into this result
+  /// resets only these entries of `state`
+  std::vector<int> contact_indices;
   // contact patch data (world frame, sums over elements in contact)
   Eigen::Vector3d total_force = Eigen::Vector3d::Zero();  ///< [N] road on tire, world
   Eigen::Vector3d total_moment = Eigen::Vector3d::Zero();  ///< [N m] about the rim centre, world
@@ -196,6 +204,12 @@ struct ContactOptions {
   /// time step h [s] > 0 of the shear elements' implicit update; +infinity: quasi-static
   /// (rates ignored)
   double time_step = 1e-3;
+  /// [1/s] >= 0. When > 0 (and rates count, a finite time step), the rate tangent is folded into
+  /// the position tangent: stiffness = dF/dq + rate_factor dF/dq_dot, damping is left empty.
+  /// For an integrator whose end-of-step velocity is linear in the position,
+  /// q_dot = q_dot_p + rate_factor (q - q_p) (Newmark: gamma / (beta h)), this is the whole
+  /// linearization at half the cost.
+  double rate_factor = 0.0;
 };
 
 /// The contact processor for one step ending at time t [s]: belt configuration (q, q_dot) in
