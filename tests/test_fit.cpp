@@ -98,6 +98,16 @@ TEST(FitPlan, TablesAreFactorsAndStartsDefaultToTheFile) {
   EXPECT_DOUBLE_EQ(plan.step_s, 1e-3);
 }
 
+// The preprocessing tolerance of the truth and of the recovery fit's candidates. The plan's
+// default (8e-3) is made for data from another discretization, whose static targets the fit's
+// model cannot meet below about 0.5 %; here the data come from the fit's own discretization and
+// can be met exactly, so 1e-4. At 8e-3 each candidate's internal data move within that
+// tolerance depending on where its solve stops, which makes the objective rough at the scale of
+// the finite-difference step: the same fit ended 0.1-0.5 % off in the frequencies, or 0.55 %
+// and 2 % off (cost 0.0033 against 0.0176) after a change of the contact's summation order
+// alone (rounding).
+constexpr double kTightTolerance = 1e-4;
+
 ftire::TireDataFile truth_data() {
   const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
   ftire::TireDataFile truth = start;
@@ -106,7 +116,7 @@ ftire::TireDataFile truth_data() {
   truth.basic_sha256 = ftire::tire_data_hash(ftire::format_basic_data(truth.basic));
   ftire::PreprocessOptions po;  // as ftire::run_fit preprocesses a candidate (FitPlan defaults)
   po.validate = false;
-  po.tolerance = ftire::FitPlan{}.preprocess_tolerance;
+  po.tolerance = kTightTolerance;
   po.warm_tolerance = ftire::FitPlan{}.preprocess_warm_tolerance;
   po.warm_start = start.preprocessed->internal;
   const ftire::PreprocessSummary s = ftire::preprocess_tire_data(truth, "truth", po);
@@ -170,15 +180,18 @@ TEST(FitDiagnostics, MultiStartSpreadIsFlagged) {
 }
 
 // Noise-free at the fit's resolution, starting 4 % and 3 % off: both frequencies come back
-// within 0.5 % (the figure for this case; what is left is the optimizer's stopping
-// tolerance on the finite-difference Jacobian of a simulation).
+// within 0.5 % (the figure for this case; measured 2026-12-18: +0.010 % and -0.014 %,
+// cost 0.0156 -> 2.5e-7, what is left being the optimizer's stopping tolerance on the
+// finite-difference Jacobian of a simulation). The candidates are preprocessed to the truth's
+// tolerance (kTightTolerance).
 TEST(Fit, RecoversTwoFrequencies) {
   const fs::path d = fresh_dir("fit_recovery");
   const auto meas = truth_tests(d);
   const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
   const ftire::TireDataFile truth = truth_data();
   const std::string p = write(d, "plan.yaml",
-                              "fit_plan: 1\nwindow: {from: -20 ms, to: 90 ms}\nfinite_difference_step: 0.01\nstages:\n"
+                              "fit_plan: 1\nwindow: {from: -20 ms, to: 90 ms}\nfinite_difference_step: 0.01\n"
+                              "preprocess_tolerance: " + std::to_string(kTightTolerance) + "\nstages:\n"
                               "  - name: in-plane\n    max_evaluations: 60\n    parameters:\n"
                               "      - {key: '" + kRot + "', bounds: [30 Hz, 55 Hz]}\n"
                               "      - {key: '" + kTrans + "', bounds: [60 Hz, 95 Hz]}\n");
