@@ -429,10 +429,17 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
   Station st;
   int st_segment = -1;
   double st_s = -1.0;
-  bool st_touched = false, st_rates = false;
+  bool st_touched = false, st_rates = false, st_far = false;
+  double st_bound = 0.0;  // [m] road bound over the station's reach
+  const double spacing = tread.parameters().plane_spacing;
+  // the largest |c_kappa(eta)| = b |(eta / b)^2 - 1/12| over |eta| <= max_lateral
+  const double belt_width = belt.parameters().width;
+  const double c_kappa_max =
+      belt_width * std::max(1.0 / 12.0, std::pow(tread.max_lateral() / belt_width, 2) - 1.0 / 12.0);
   Eigen::Vector3d f_sum[kWeights];
   Eigen::Matrix3d k_sum[kPairs], c_sum[kPairs];
-  Eigen::Matrix<double, 5, 1> qd_n = Eigen::Matrix<double, 5, 1>::Zero(), qd_dn = qd_n;
+  Eigen::Matrix<double, 5, 1> qd_n = Eigen::Matrix<double, 5, 1>::Zero();
+  Eigen::Vector3d qd_d = Eigen::Vector3d::Zero(), st_u = Eigen::Vector3d::Zero();
   // the rate tangent on its own, or folded into the position tangent (rate_factor)
   const bool rate_tangent = options.with_jacobians && !quasi_static;
   const bool dynamic_tangent = rate_tangent && !(options.rate_factor > 0.0);
@@ -487,7 +494,6 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
          ++element_index) {
       const std::size_t idx = static_cast<std::size_t>(element_index);
       const TreadElement& e = elements[idx];
-      ++out.elements_tested;
       if (e.segment != st_segment || e.s != st_s) {
         flush_station();
         st = station_kinematics(belt, e, q);
@@ -500,13 +506,31 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
             k_sum[p].setZero();
             c_sum[p].setZero();
           }
+        // The proximity test once more, per station and from its own shape: a surface point is
+        // X = P + eta (cos(beta) e_y + sin(beta) n) + (kappa c_kappa(eta) + h) n, so its world
+        // height is at least z_P - L |g_1| - (h_max + |kappa| c_max) |g_2| with g_1, g_2 the
+        // world z components of Q (cos(beta) e_y + sin(beta) n) and Q n, L the largest |eta|,
+        // c_max the largest |c_kappa| (the segment's box above allowed 0.2 rad of tilt for all
+        // its stations). st_bound bounds the road under every element's plane triangle.
+        const Eigen::Vector3d pw = rim.position + rot * st.p;
+        const double g1 =
+            std::abs(rot.row(2).dot(st.cos_beta * Eigen::Vector3d::UnitY() + st.sin_beta * st.normal));
+        const double g2 = std::abs(rot.row(2).dot(st.normal));
+        const double reach = tread.max_lateral() * g1 +
+                             (tread.max_height() + std::abs(st.kappa) * c_kappa_max) * g2 + 1e-6;
+        const double grow = reach_xy + spacing;
+        st_bound = road.max_height(pw.x() - grow, pw.x() + grow, pw.y() - grow, pw.y() + grow, t);
+        st_far = pw.z() - reach > st_bound;
       }
+      if (st_far) continue;
+      ++out.elements_tested;
       // position first; the Jacobian only for elements that touch
       const Offset off = element_offset(belt, st, e);
       const Eigen::Vector3d x_local = element_position(st, e, off);
       const Eigen::Vector3d xw = rim.position + rot * x_local;
-      const double spacing = tread.parameters().plane_spacing;
-      // the plane height is the mean of three heights within +-spacing: above their bound, no touch
+      // the plane height is the mean of three heights within +-spacing: above their bound (and
+      // so above the station's), no touch
+      if (xw.z() > st_bound) continue;
       if (xw.z() > road.max_height(xw.x() - spacing, xw.x() + spacing, xw.y() - spacing,
                                    xw.y() + spacing, t))
         continue;
@@ -514,19 +538,22 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       const Eigen::Vector3d& nr = plane.normal;
       const double penetration = nr.z() * (plane.height_m - xw.z());
       if (!(penetration > 0.0)) continue;
-      const Reduced jr = reduced_jacobian(st, e, off);
-
-      // local velocity: X_dot = J q_dot = R W q_dot in the rim frame
+      // local velocity X_dot = R W q_dot in the rim frame, R = M diag(1, 1, 1, eta, c_kappa, a,
+      // a, a): with the station's rates sum n_a q_dot_a (qd_n) and D sum dn_a q_dot_a (qd_d),
+      // X_dot = qd_n(x, y, z) + eta qd_n(beta) u + c_kappa qd_n(kappa) n + a qd_d
       if (!st_rates) {
         st_rates = true;
         qd_n.setZero();
-        qd_dn.setZero();
+        Eigen::Vector3d qd_dn = Eigen::Vector3d::Zero();
         for (int a = 0; a < 4; ++a) {
           qd_n += st.n[a] * v.segment<5>(kBeltDofPerNode * st.nodes[a]);
-          qd_dn += st.dn[a] * v.segment<5>(kBeltDofPerNode * st.nodes[a]);
+          qd_dn += st.dn[a] * v.segment<3>(kBeltDofPerNode * st.nodes[a]);
         }
+        qd_d = st.dn_dt * qd_dn;
+        st_u = -st.sin_beta * Eigen::Vector3d::UnitY() + st.cos_beta * st.normal;
       }
-      const Eigen::Vector3d x_dot = jr.leftCols<5>() * qd_n + jr.rightCols<5>() * qd_dn;
+      const Eigen::Vector3d x_dot = qd_n.head<3>() + (e.eta * qd_n(kBeltTorsion)) * st_u +
+                                    (off.c_kappa * qd_n(kBeltBending)) * st.normal + off.a * qd_d;
       const RoadSample sample = road.sample(xw.x(), xw.y(), t);
       const Eigen::Vector3d xw_dot =
           quasi_static ? Eigen::Vector3d::Zero().eval()
