@@ -105,7 +105,9 @@ bool CyclicBandSolver::factorize() {
   }
   // X = A_inner^{-1} C (w right-hand sides), then the Schur complement S = D - R X.
   band_solve_block(x_);
-  capacitance_.compute(d_ - r_ * x_);
+  // R is nonzero only in its first w columns (the band next to the cut) and its last w (the
+  // corner): R X from those two blocks (2 w^3 instead of (n - w) w^2)
+  capacitance_.compute(d_ - r_.leftCols(w) * x_.topRows(w) - r_.rightCols(w) * x_.bottomRows(w));
   const double det = capacitance_.determinant();
   return std::isfinite(det) && det != 0.0 && x_.allFinite();
 }
@@ -177,7 +179,9 @@ Eigen::VectorXd CyclicBandSolver::solve(const Eigen::VectorXd& b) const {
   Eigen::VectorXd x(n_);
   x.tail(n_ - w_) = b.tail(n_ - w_);
   band_solve(x.tail(n_ - w_));
-  x.head(w_) = capacitance_.solve(b.head(w_) - r_ * x.tail(n_ - w_));
+  // R y from its two nonzero column blocks (see factorize)
+  x.head(w_) = capacitance_.solve(b.head(w_) - r_.leftCols(w_) * x.segment(w_, w_) -
+                                  r_.rightCols(w_) * x.tail(w_));
   x.tail(n_ - w_) -= x_ * x.head(w_);
   return x;
 }
