@@ -181,16 +181,23 @@ TEST(TreadContact, QuasiStaticTangentMatchesFiniteDifferences) {
   }
 }
 
+// The pressed tread on a rolling rim (omega about y), moving forwards, with a random belt
+// velocity of about 1 cm/s (seeded); returns the velocity.
+Eigen::VectorXd roll(Pressed& s, unsigned seed) {
+  s.pose.angular_velocity = Eigen::Vector3d(0.0, 3.0, 0.0);
+  s.pose.velocity = Eigen::Vector3d(0.9, 0.0, 0.0);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd v(s.q.size());
+  for (Eigen::Index k = 0; k < v.size(); ++k) v(k) = 0.01 * u(rng);
+  return v;
+}
+
 TEST(TreadContact, DynamicTangentsMatchFiniteDifferences) {
   // With rates: d f / d q and d f / d q_dot at a rolling rim (omega about y), a moving rim and a
   // belt velocity, sticking friction; step 1e-7 (positions) and 1e-5 (velocities).
   Pressed s(2.0);
-  s.pose.angular_velocity = Eigen::Vector3d(0.0, 3.0, 0.0);
-  s.pose.velocity = Eigen::Vector3d(0.9, 0.0, 0.0);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::VectorXd v(s.q.size());
-  for (Eigen::Index k = 0; k < v.size(); ++k) v(k) = 0.01 * u(rng);
+  const Eigen::VectorXd v = roll(s, 5);
   ContactOptions co;
   co.time_step = 1e-3;
   ContactResult first, r;
@@ -224,12 +231,7 @@ TEST(TreadContact, FoldedRateTangentIsStiffnessPlusFactorTimesDamping) {
   // finite differences above) combined, K + f C; the same forces. Tolerance 1e-12 relative:
   // the same products summed in another order (rounding only).
   Pressed s(2.0);
-  s.pose.angular_velocity = Eigen::Vector3d(0.0, 3.0, 0.0);
-  s.pose.velocity = Eigen::Vector3d(0.9, 0.0, 0.0);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::VectorXd v(s.q.size());
-  for (Eigen::Index k = 0; k < v.size(); ++k) v(k) = 0.01 * u(rng);
+  const Eigen::VectorXd v = roll(s, 7);
   ContactOptions co;
   co.time_step = 1e-3;
   ContactResult first, separate, folded;
