@@ -63,6 +63,7 @@ struct Station {
   double n[4], dn[4];
   Eigen::Vector3d p;  // belt-line point, rim frame
   Eigen::Vector3d t, m, normal;
+  Eigen::Vector3d u;  // dX/dbeta per unit eta: -sin(beta) e_y + cos(beta) n
   double m_norm = 0.0, beta = 0.0, kappa = 0.0, sin_beta = 0.0, cos_beta = 1.0;
   Eigen::Matrix3d dn_dt;  // dn/dT = (I - n n^T) S / |m|
 };
@@ -90,6 +91,7 @@ Station station_kinematics(const BeltModel& belt, const TreadElement& e, const E
   st.normal = st.m / st.m_norm;
   st.sin_beta = std::sin(st.beta);
   st.cos_beta = std::cos(st.beta);
+  st.u = -st.sin_beta * Eigen::Vector3d::UnitY() + st.cos_beta * st.normal;
   st.dn_dt = (Eigen::Matrix3d::Identity() - st.normal * st.normal.transpose()) * normal_map() /
              st.m_norm;
   return st;
@@ -124,8 +126,7 @@ using Local20 = Eigen::Matrix<double, 20, 20>;
 Reduced reduced_jacobian(const Station& st, const TreadElement& e, const Offset& o) {
   Reduced r = Reduced::Zero();
   r.block<3, 3>(0, 0).setIdentity();
-  r.col(kBeltTorsion) = -e.eta * st.sin_beta * Eigen::Vector3d::UnitY() +
-                        e.eta * st.cos_beta * st.normal;
+  r.col(kBeltTorsion) = e.eta * st.u;
   r.col(kBeltBending) = o.c_kappa * st.normal;
   r.block<3, 3>(0, 5) = o.a * st.dn_dt;
   return r;
@@ -439,7 +440,7 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
   Eigen::Vector3d f_sum[kWeights];
   Eigen::Matrix3d k_sum[kPairs], c_sum[kPairs];
   Eigen::Matrix<double, 5, 1> qd_n = Eigen::Matrix<double, 5, 1>::Zero();
-  Eigen::Vector3d qd_d = Eigen::Vector3d::Zero(), st_u = Eigen::Vector3d::Zero();
+  Eigen::Vector3d qd_d = Eigen::Vector3d::Zero();
   // the rate tangent on its own, or folded into the position tangent (rate_factor)
   const bool rate_tangent = options.with_jacobians && !quasi_static;
   const bool dynamic_tangent = rate_tangent && !(options.rate_factor > 0.0);
@@ -458,9 +459,8 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
     if (!st_touched) return;
     st_touched = false;
     Eigen::Matrix<double, 10, 1> st_force = Eigen::Matrix<double, 10, 1>::Zero();
-    const Eigen::Vector3d u = -st.sin_beta * Eigen::Vector3d::UnitY() + st.cos_beta * st.normal;
     st_force.head<3>() = f_sum[0];
-    st_force(kBeltTorsion) = u.dot(f_sum[1]);
+    st_force(kBeltTorsion) = st.u.dot(f_sum[1]);
     st_force(kBeltBending) = st.normal.dot(f_sum[2]);
     st_force.segment<3>(5) = st.dn_dt.transpose() * f_sum[3];
     for (int a = 0; a < 4; ++a)
@@ -475,7 +475,7 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       blk.c.setZero();
     }
     mw.leftCols<3>() = rot;
-    mw.col(3) = rot * u;
+    mw.col(3) = rot * st.u;
     mw.col(4) = rot * st.normal;
     mw.rightCols<3>() = rot * st.dn_dt;
     Reduced10 red;
@@ -502,10 +502,9 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
         st_rates = false;
         for (Eigen::Vector3d& f : f_sum) f.setZero();
         if (options.with_jacobians)
-          for (int p = 0; p < kPairs; ++p) {
-            k_sum[p].setZero();
-            c_sum[p].setZero();
-          }
+          for (Eigen::Matrix3d& k : k_sum) k.setZero();
+        if (dynamic_tangent)
+          for (Eigen::Matrix3d& c : c_sum) c.setZero();
         // The proximity test once more, per station and from its own shape: a surface point is
         // X = P + eta (cos(beta) e_y + sin(beta) n) + (kappa c_kappa(eta) + h) n, so its world
         // height is at least z_P - L |g_1| - (h_max + |kappa| c_max) |g_2| with g_1, g_2 the
@@ -513,8 +512,9 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
         // c_max the largest |c_kappa| (the segment's box above allowed 0.2 rad of tilt for all
         // its stations). st_bound bounds the road under every element's plane triangle.
         const Eigen::Vector3d pw = rim.position + rot * st.p;
-        const double g1 =
-            std::abs(rot.row(2).dot(st.cos_beta * Eigen::Vector3d::UnitY() + st.sin_beta * st.normal));
+        const Eigen::Vector3d lateral =
+            st.cos_beta * Eigen::Vector3d::UnitY() + st.sin_beta * st.normal;
+        const double g1 = std::abs(rot.row(2).dot(lateral));
         const double g2 = std::abs(rot.row(2).dot(st.normal));
         const double reach = tread.max_lateral() * g1 +
                              (tread.max_height() + std::abs(st.kappa) * c_kappa_max) * g2 + 1e-6;
@@ -550,9 +550,8 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
           qd_dn += st.dn[a] * v.segment<3>(kBeltDofPerNode * st.nodes[a]);
         }
         qd_d = st.dn_dt * qd_dn;
-        st_u = -st.sin_beta * Eigen::Vector3d::UnitY() + st.cos_beta * st.normal;
       }
-      const Eigen::Vector3d x_dot = qd_n.head<3>() + (e.eta * qd_n(kBeltTorsion)) * st_u +
+      const Eigen::Vector3d x_dot = qd_n.head<3>() + (e.eta * qd_n(kBeltTorsion)) * st.u +
                                     (off.c_kappa * qd_n(kBeltBending)) * st.normal + off.a * qd_d;
       const RoadSample sample = road.sample(xw.x(), xw.y(), t);
       const Eigen::Vector3d xw_dot =
