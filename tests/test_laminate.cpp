@@ -573,3 +573,58 @@ TEST(Laminate, ReducedBendingStiffnessIsIndependentOfTheReferenceSurface) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ev(mid.d - mid.d_bending);
   EXPECT_GE(ev.eigenvalues().minCoeff(), -1e-12 * max_abs(mid.d));
 }
+
+// A bending cross on a node row where two regions meet (fetire::bending_across_row) against
+// its definition, solved independently here: the two half-cells share kappa11 (compatibility
+// along the row), the cross's kappa22 is their area average, and the half-cells' kappa22 are
+// whatever minimizes their energy under that constraint (which is what makes M22 equal on both
+// sides). The minimum is a 3 x 3 Lagrange system per state; its energy must equal
+// kappa^T D kappa / 2 and its dissipation kappa^T L kappa / 2 for every state (1e-12: the
+// algebra is exact, round-off only).
+TEST(RowBending, IsTheConstrainedMinimumOfTheTwoHalfCells) {
+  // three body plies against one (and a +-20 deg belt pair on the stiff side for D12, D11)
+  const Laminate bead = fetire::laminate_stiffness({polyester_body_ply("body 1", 90.0 * kDeg),
+                                                    polyester_body_ply("body 2", 90.0 * kDeg),
+                                                    steel_belt_ply("belt 1", 20.0 * kDeg),
+                                                    steel_belt_ply("belt 2", -20.0 * kDeg)});
+  const Laminate wall = fetire::laminate_stiffness({polyester_body_ply("body", 90.0 * kDeg)});
+  const Eigen::Matrix3d ds = bead.d_bending, dn = wall.d_bending, ls = bead.d_bending_loss, ln = wall.d_bending_loss;
+  ASSERT_GT(ds(1, 1) / dn(1, 1), 3.0);  // a real jump across the row
+  for (double ws : {0.2, 0.5, 0.8}) {
+    const double wn = 1.0 - ws;
+    const fetire::RowBending rb = fetire::bending_across_row(ds, ls, ws, dn, ln, wn);
+    for (const Eigen::Vector2d& k : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.7, -0.4)}) {
+      // unknowns kappa22_s, kappa22_n, lambda:  w_i (D12_i k11 + D22_i kappa22_i) = w_i lambda,
+      // w_s kappa22_s + w_n kappa22_n = kappa22_bar
+      Eigen::Matrix3d m;
+      m << ws * ds(1, 1), 0.0, -ws, 0.0, wn * dn(1, 1), -wn, ws, wn, 0.0;
+      const Eigen::Vector3d rhs(-ws * ds(0, 1) * k(0), -wn * dn(0, 1) * k(0), k(1));
+      const Eigen::Vector3d sol = m.fullPivLu().solve(rhs);
+      const Eigen::Vector2d ks(k(0), sol(0)), kn(k(0), sol(1));
+      const auto quad = [](const Eigen::Matrix3d& a, const Eigen::Vector2d& v) {
+        return 0.5 * v.dot(a.topLeftCorner<2, 2>() * v);
+      };
+      const double energy = ws * quad(ds, ks) + wn * quad(dn, kn);
+      const double dissipation = ws * quad(ls, ks) + wn * quad(ln, kn);
+      EXPECT_NEAR(quad(rb.d, k), energy, 1e-12 * energy) << "w_s " << ws << ", kappa " << k.transpose();
+      EXPECT_NEAR(quad(rb.loss, k), dissipation, 1e-12 * dissipation) << "w_s " << ws;
+      // the two sides' M22 agree (the Lagrange multiplier is that moment)
+      EXPECT_NEAR(ds(0, 1) * k(0) + ds(1, 1) * sol(0), sol(2), 1e-12 * std::abs(ds(1, 1) * sol(0)) + 1e-15);
+    }
+    // never stiffer than the area average (which takes both half-cells at the same kappa22),
+    // softer in D22 by the harmonic against the arithmetic mean
+    const Eigen::Matrix3d avg = ws * ds + wn * dn;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> ev((avg - rb.d).topLeftCorner<2, 2>());
+    EXPECT_GE(ev.eigenvalues().minCoeff(), -1e-12 * avg(0, 0));
+    EXPECT_NEAR(rb.d(1, 1), 1.0 / (ws / ds(1, 1) + wn / dn(1, 1)), 1e-12 * ds(1, 1));
+    // what a cross does not carry stays the area average
+    EXPECT_DOUBLE_EQ(rb.d(2, 2), avg(2, 2));
+  }
+  // one laminate on both sides: itself, at any split
+  const fetire::RowBending same = fetire::bending_across_row(ds, ls, 0.3, ds, ls, 0.7);
+  expect_near(same.d, ds, 1e-12 * max_abs(ds), "D, one laminate");
+  expect_near(same.loss, ls, 1e-12 * max_abs(ls), "loss, one laminate");
+  EXPECT_THROW(fetire::bending_across_row(ds, ls, 0.3, dn, ln, 0.6), ftire::InputError);
+  EXPECT_THROW(fetire::bending_across_row(ds, ls, -0.1, dn, ln, 1.1), ftire::InputError);
+  EXPECT_THROW(fetire::bending_across_row(Eigen::Matrix3d::Zero(), ls, 0.5, dn, ln, 0.5), ftire::InputError);
+}

@@ -788,6 +788,91 @@ TEST(CantileverStrip, TipForceOverTheWidthAgreesWithEulerBernoulli) {
 }
 
 // ------------------------------------------------------------------------------------------
+// a strip of two laminates along the meridian (axis 2), as across the tire's region ends
+
+// Tip deflection [m] under a tip moment M [N m] of a cantilever strip along axis 2: nodes
+// (i, j), i = 0..2 across (axis 1, spacing hx), j along y[j] (y[0] = 0, rows j = 0, 1 held, so
+// the clamp line is y[1] / 2). The three columns are tied (one deflection w_j per row: the
+// strip bends cylindrically, kappa11 = 0), so only the centre column's crosses store energy,
+// each over the whole width times its tributary length. d_of(j): the D of the cross at row j.
+// At the flat unstressed reference the crosses' tangent acts on z alone, so one Newton step is
+// the small-deflection answer.
+double meridional_cantilever_tip(const std::vector<double>& y, double width,
+                                 const std::function<Matrix3d(int)>& d_of, double moment) {
+  const int n = static_cast<int>(y.size());
+  const double hx = width / 2.0;
+  auto pos = [&](int i, int j) { return Vector3d((i - 1) * hx, y[j], 0.0); };
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n);  // in the row deflections w_j
+  for (int j = 1; j + 1 < n; ++j) {
+    const std::array<int, 5> row = {j, j, j, j - 1, j + 1};  // b, W, E, S, N -> their rows
+    const BendingCross::Positions xc = stack<5>({pos(1, j), pos(0, j), pos(2, j), pos(1, j - 1), pos(1, j + 1)});
+    const double area = width * 0.5 * (y[j + 1] - y[j - 1]);
+    const auto h = BendingCross(xc, d_of(j), area).evaluate(xc, true).hessian;
+    for (int p = 0; p < 5; ++p)
+      for (int q = 0; q < 5; ++q) k(row[p], row[q]) += h(3 * p + 2, 3 * q + 2);
+  }
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+  const double h_tip = y[n - 1] - y[n - 2];
+  f[n - 1] = moment / h_tip;
+  f[n - 2] = -moment / h_tip;
+  const Eigen::MatrixXd kf = k.bottomRightCorner(n - 2, n - 2);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(kf);
+  EXPECT_TRUE(ldlt.isPositive());
+  return ldlt.solve(f.tail(n - 2))(n - 3);
+}
+
+// Two laminates meeting at a node row, D22 10 : 1 (the default design's bead to lower sidewall
+// is 13 : 1), rows 2.2 times denser in the stiff part (as the tire's rows on region ends give
+// unequal spacings either side), under a tip moment. Beam theory with EI = D22 b per part,
+// s from the clamp: w = M / b [L1 (L - L1 / 2) / D22_1 + L2^2 / (2 D22_2)]. Under a uniform
+// moment each cross's hinge angle is the integral of the curvature over its tributary length
+// when its D22 is the series (compliance) combination of its two half-cells, which is what
+// bending_across_row gives on the interface row; what is left is the midpoint rule for
+// int kappa (L - s) ds across the interface node, O(h^2). The stiffness average instead makes
+// that hinge too stiff by a fixed factor over a length h: a first-order error. Asserted: the
+// error falls at an observed order above 1.8 at every refinement and is below 1e-5 on the
+// finest grid (measured: 4.5e-4 at m = 4 down to 1.4e-6 at m = 64); the stiffness average on
+// the same grids converges at an order below 1.3 (measured: 19.5 % down to 1.0 %, so the strip
+// does tell the two rules apart).
+TEST(MeridionalStrip, TwoLaminatesConvergeAtSecondOrderWithTheSeriesRule) {
+  const double l1 = 0.06, l2 = 0.12, width = 0.02, moment = 0.01;
+  const Matrix3d d1 = voigt(0.3, 2.0, 0.1, 0.2), d2 = voigt(0.3, 0.2, 0.05, 0.1);
+  const Matrix3d loss = Matrix3d::Zero();
+  const double beam = moment / width * (l1 * (l1 + l2 - 0.5 * l1) / d1(1, 1) + 0.5 * l2 * l2 / d2(1, 1));
+  double prev_series = 0.0, prev_average = 0.0, prev_h = 0.0;
+  for (int m : {4, 8, 16, 32, 64}) {
+    // rows 0 .. m in part 1 (clamp at y[1] / 2, the interface at row m), then n2 rows of part 2
+    const double h1 = l1 / (m - 0.5);
+    const int n2 = std::max(1, static_cast<int>(std::lround(l2 / (2.2 * h1))));
+    std::vector<double> y;
+    for (int j = 0; j <= m; ++j) y.push_back(j * h1);
+    for (int j = 1; j <= n2; ++j) y.push_back(m * h1 + j * l2 / n2);
+    const auto rule = [&](bool series) {
+      return [&, series](int j) {
+        if (j != m) return j < m ? d1 : d2;
+        const double ws = 0.5 * h1 / (0.5 * h1 + 0.5 * l2 / n2);
+        return series ? fetire::bending_across_row(d1, loss, ws, d2, loss, 1.0 - ws).d
+                      : Matrix3d(ws * d1 + (1.0 - ws) * d2);
+      };
+    };
+    const double series = std::abs(meridional_cantilever_tip(y, width, rule(true), moment) / beam - 1.0);
+    const double average = std::abs(meridional_cantilever_tip(y, width, rule(false), moment) / beam - 1.0);
+    SCOPED_TRACE("m = " + std::to_string(m) + ": error " + std::to_string(series) + " (stiffness average " +
+                 std::to_string(average) + ")");
+    if (prev_h > 0.0) {
+      EXPECT_GT(std::log(prev_series / series) / std::log(prev_h / h1), 1.8);
+      EXPECT_LT(std::log(prev_average / average) / std::log(prev_h / h1), 1.3);
+    }
+    if (m == 64) {
+      EXPECT_LT(series, 1e-5);
+    }
+    prev_series = series;
+    prev_average = average;
+    prev_h = h1;
+  }
+}
+
+// ------------------------------------------------------------------------------------------
 // bad input
 
 TEST(ShellElementInput, DegenerateReferenceGeometryIsRejected) {

@@ -75,9 +75,9 @@ FeModel::FeModel(const TireDesign& design, const TireMesh& mesh, const FeModelOp
   const int nc = mesh.n_circ, nm = mesh.n_mer;
   for (int i = 0; i < nc; ++i)
     for (int j = 1; j <= nm - 2; ++j) {
-      // a cross straddling a region end (a node row on it) carries each side's D over the
-      // area it stands for there: D = (a_s D_s + a_n D_n) / (a_s + a_n), so the bending energy
-      // of a uniform curvature is that of the two half-cells, each with its own laminate
+      // a cross straddling a region end (a node row on it) stands for a half-cell of each
+      // laminate: kappa11 shared, M22 shared, the cross's kappa22 their area average
+      // (bending_across_row, laminate.h); the stiffness average would over-stiffen the hinge
       double area_s = 0.0, area_n = 0.0;
       for (int di : {-1, 0})
         for (int dj : {-1, 0}) {
@@ -87,14 +87,16 @@ FeModel::FeModel(const TireDesign& design, const TireMesh& mesh, const FeModelOp
         }
       const double area = area_s + area_n;
       const int rs = mesh.segment_region[static_cast<size_t>(j - 1)], rn = mesh.segment_region[static_cast<size_t>(j)];
-      const Eigen::Matrix3d d = (area_s * design.regions[static_cast<size_t>(rs)].laminate.d_bending +
-                                 area_n * design.regions[static_cast<size_t>(rn)].laminate.d_bending) /
-                                area;
+      const Laminate& ls = design.regions[static_cast<size_t>(rs)].laminate;
+      const Laminate& ln = design.regions[static_cast<size_t>(rn)].laminate;
+      const RowBending d = rs == rn ? RowBending{ln.d_bending, ln.d_bending_loss}
+                                    : bending_across_row(ls.d_bending, ls.d_bending_loss, area_s / area,
+                                                         ln.d_bending, ln.d_bending_loss, 1.0 - area_s / area);
       const std::array<int, 5> nodes = {mesh.node(i, j), mesh.node(i - 1, j), mesh.node(i + 1, j),
                                         mesh.node(i, j - 1), mesh.node(i, j + 1)};
       BendingCross::Positions xr;
       for (int c = 0; c < 5; ++c) xr.segment<3>(3 * c) = node_position(mesh, nodes[static_cast<size_t>(c)]);
-      crosses_.push_back({BendingCross(xr, d, area), nodes, rn});
+      crosses_.push_back({BendingCross(xr, d.d, area), nodes, d.loss});
     }
 
   // tread nodes on their quads (mesh xi, eta in (-1, 1); the coupling takes [0, 1])
@@ -378,7 +380,12 @@ void FeModel::loss_stiffness(const Eigen::VectorXd& x, SparseMatrix& K) const {
     const int* s = slots.data();
     for (const auto& e : elements) {
       constexpr int N = static_cast<int>(std::tuple_size_v<std::decay_t<decltype(e.nodes)>>);
-      const auto h = e.element.material_stiffness(gather<N>(e.nodes, x), loss[static_cast<size_t>(e.region)]);
+      const Eigen::Matrix3d* c = nullptr;
+      if constexpr (requires { e.loss; })
+        c = &e.loss;  // a cross carries its own (two laminates on a region end)
+      else
+        c = &loss[static_cast<size_t>(e.region)];
+      const auto h = e.element.material_stiffness(gather<N>(e.nodes, x), *c);
       add_at_slots<N>(s, e.nodes, h, 1.0, v);
       s += 3 * N * N;
     }
@@ -494,7 +501,7 @@ void FeModel::loss_stiffness(const Eigen::VectorXd& x, Triplets& out) const {
     scatter<4>(m.nodes, Eigen::Matrix<double, 12, 1>::Zero(), &h, unused, &out);
   }
   for (const auto& c : crosses_) {
-    const auto h = c.element.material_stiffness(gather<5>(c.nodes, x), d_loss_[static_cast<size_t>(c.region)]);
+    const auto h = c.element.material_stiffness(gather<5>(c.nodes, x), c.loss);
     scatter<5>(c.nodes, Eigen::Matrix<double, 15, 1>::Zero(), &h, unused, &out);
   }
   for (const auto& w : twists_) {

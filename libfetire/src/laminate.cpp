@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -199,6 +200,38 @@ Laminate laminate_stiffness(const std::vector<Ply>& plies, ReferenceSurface ref)
   lam.neutral_direction = i;
   lam.neutral_from_inner_m = lam.reference_from_inner_m + lam.b(i, i) / lam.a(i, i);
   return lam;
+}
+
+RowBending bending_across_row(const Eigen::Matrix3d& d_s, const Eigen::Matrix3d& loss_s, double w_s,
+                              const Eigen::Matrix3d& d_n, const Eigen::Matrix3d& loss_n, double w_n) {
+  const std::string label = "bending_across_row";
+  if (!(w_s >= 0.0 && w_n >= 0.0 && std::abs(w_s + w_n - 1.0) <= 1e-12))
+    reject(label, "weights", "w_s, w_n >= 0 with w_s + w_n = 1", num(w_s) + ", " + num(w_n));
+  if (!(d_s(1, 1) > 0.0 && d_n(1, 1) > 0.0))
+    reject(label, "D22", "> 0 on both sides", num(d_s(1, 1)) + ", " + num(d_n(1, 1)));
+  const std::array<const Eigen::Matrix3d*, 2> d = {&d_s, &d_n}, loss = {&loss_s, &loss_n};
+  const std::array<double, 2> w = {w_s, w_n};
+  // 1 / D22 = sum w_i / D22_i,  D12 = D22 sum w_i D12_i / D22_i
+  double c22 = 0.0, r12 = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    c22 += w[i] / (*d[i])(1, 1);
+    r12 += w[i] * (*d[i])(0, 1) / (*d[i])(1, 1);
+  }
+  const double d22 = 1.0 / c22, d12 = d22 * r12;
+  RowBending out;
+  out.d = w_s * d_s + w_n * d_n;  // 66, 16, 26: area averages (not carried by a cross)
+  out.loss = w_s * loss_s + w_n * loss_n;
+  Eigen::Matrix2d dd = Eigen::Matrix2d::Zero(), ll = Eigen::Matrix2d::Zero();
+  for (int i = 0; i < 2; ++i) {
+    // side i's (kappa11, kappa22) from the cross's (kappa11, kappa22_bar)
+    Eigen::Matrix2d t;
+    t << 1.0, 0.0, (d12 - (*d[i])(0, 1)) / (*d[i])(1, 1), d22 / (*d[i])(1, 1);
+    dd += w[i] * t.transpose() * (*d[i]).topLeftCorner<2, 2>() * t;
+    ll += w[i] * t.transpose() * (*loss[i]).topLeftCorner<2, 2>() * t;
+  }
+  out.d.topLeftCorner<2, 2>() = dd;
+  out.loss.topLeftCorner<2, 2>() = ll;
+  return out;
 }
 
 }  // namespace fetire

@@ -156,7 +156,7 @@ class FeModel {
   struct Cross {
     BendingCross element;
     std::array<int, 5> nodes;
-    int region;
+    Eigen::Matrix3d loss;  // loss-weighted bending matrix [N m] (bending_across_row on a region end)
   };
   struct Twist {
     TwistQuad element;

@@ -134,4 +134,34 @@ struct Laminate {
 Laminate laminate_stiffness(const std::vector<Ply>& plies,
                             ReferenceSurface ref = ReferenceSurface::mid_surface());
 
+/// Bending stiffness of a shell strip made of two laminates side by side along axis 2 (the
+/// meridian), as a bending cross on a node row where two regions meet sees it: laminate s over
+/// the share w_s of its tributary area and laminate n over w_n (w_s + w_n = 1, both >= 0).
+///
+/// Along the row (axis 1) the curvature kappa11 is the same on both sides (compatibility
+/// along the interface); across it the moment M22 is (equilibrium), so kappa22 differs, and
+/// the cross measures its average kappa22_bar = w_s kappa22_s + w_n kappa22_n. Eliminating the
+/// sides' kappa22 at fixed (kappa11, kappa22_bar) gives, with side i's curvatures
+/// kappa_i = T_i kappa_bar,
+///   T_i = [[1, 0], [(D12 - D12_i) / D22_i, D22 / D22_i]],
+///   1 / D22 = sum w_i / D22_i,   D12 = D22 sum w_i D12_i / D22_i,
+///   D11 = sum w_i (D11_i - D12_i^2 / D22_i) + D12^2 / D22,
+/// which equals sum w_i T_i^T D_i T_i on the (11, 22) block: the exact energy of the two
+/// half-cells under that state. The stiffness average (sum w_i D_i) instead takes the two
+/// half-cells at equal kappa22, which over-stiffens the hinge at a jump of D22 by up to
+/// the ratio of the two means (13x between the bead and the lower sidewall of the default
+/// design); its error covers one row spacing, so the frequencies converge only at first order
+/// in the meridional spacing with it (docs/fetire-model.md).
+///
+/// `d` gets that (11, 12, 22) block and `loss` = sum w_i T_i^T L_i T_i on the same block (the
+/// dissipation of the same two half-cells, L_i = laminate i's loss-weighted bending matrix);
+/// the entries a cross does not carry (66, 16, 26) are the area averages. Throws
+/// ftire::InputError for weights outside [0, 1] or not summing to 1, or D22_i <= 0.
+struct RowBending {
+  Eigen::Matrix3d d;     ///< [N m]
+  Eigen::Matrix3d loss;  ///< [N m]
+};
+RowBending bending_across_row(const Eigen::Matrix3d& d_s, const Eigen::Matrix3d& loss_s, double w_s,
+                              const Eigen::Matrix3d& d_n, const Eigen::Matrix3d& loss_n, double w_n);
+
 }  // namespace fetire
