@@ -6,7 +6,7 @@ identification:
   size: "225/45 R17 91W"
   name: "generic 225/45 R17 91W ultra-high-performance tire built from the passenger_car template (computed by fetire-calc run)"
 geometry:
-  rolling_circumference: 1.9595857104094534  # m
+  rolling_circumference: 1.9593645750438549  # m
   overall_diameter: 0.6344  # m
   section_width: 0.22560074672171238  # m
   rim_diameter: 0.431  # m
@@ -35,128 +35,128 @@ modal:
   - pressure: 260000.0  # Pa
     modes:
       out_of_plane_translation:
-        frequency: 45.20497721488687  # Hz
-        damping_ratio: 0.031469254830690976  # -
-      in_plane_rotation:
-        frequency: 51.4601559584229  # Hz
-        damping_ratio: 0.03611088308593659  # -
+        frequency: 41.41014817104785  # Hz
+        damping_ratio: 0.02274634830369002  # -
       out_of_plane_rotation:
-        frequency: 51.47025622516538  # Hz
-        damping_ratio: 0.035147026895553574  # -
+        frequency: 49.61456260395867  # Hz
+        damping_ratio: 0.030676325010142426  # -
+      in_plane_rotation:
+        frequency: 51.366102955204305  # Hz
+        damping_ratio: 0.03621052069315949  # -
       in_plane_translation:
-        frequency: 77.597847405716  # Hz
-        damping_ratio: 0.030265469902970184  # -
+        frequency: 77.00565304004168  # Hz
+        damping_ratio: 0.028115673139767084  # -
       out_of_plane_bending_2:
-        frequency: 93.5333878627906  # Hz
-        damping_ratio: 0.02683403805461069  # -
+        frequency: 93.39885292042788  # Hz
+        damping_ratio: 0.024723333487657224  # -
       in_plane_bending_2:
-        frequency: 100.490207824096  # Hz
-        damping_ratio: 0.020502043428183934  # -
+        frequency: 100.26639914402672  # Hz
+        damping_ratio: 0.018681538235813814  # -
       in_plane_bending_3:
-        frequency: 124.12755533710676  # Hz
-        damping_ratio: 0.015462883943772791  # -
+        frequency: 123.7602256653136  # Hz
+        damping_ratio: 0.013335977764571629  # -
       out_of_plane_bending_3:
-        frequency: 134.0184784984524  # Hz
-        damping_ratio: 0.022515935064003317  # -
+        frequency: 133.3629660921657  # Hz
+        damping_ratio: 0.018972014856124587  # -
       in_plane_bending_4:
-        frequency: 148.68623128830063  # Hz
-        damping_ratio: 0.01403560012922936  # -
+        frequency: 147.78294062959915  # Hz
+        damping_ratio: 0.011420969177049139  # -
       out_of_plane_bending_4:
-        frequency: 159.5705093303459  # Hz
-        damping_ratio: 0.02162261517778698  # -
+        frequency: 157.7070849231809  # Hz
+        damping_ratio: 0.016944165027443097  # -
       in_plane_bending_5:
-        frequency: 172.40640786457223  # Hz
-        damping_ratio: 0.015056638370910353  # -
+        frequency: 170.44297995354472  # Hz
+        damping_ratio: 0.012147671922565842  # -
       out_of_plane_bending_5:
-        frequency: 178.59022127806628  # Hz
-        damping_ratio: 0.022765272221435835  # -
-      in_plane_bending_6:
-        frequency: 193.90083728880865  # Hz
-        damping_ratio: 0.018918012629840206  # -
+        frequency: 175.17124706629005  # Hz
+        damping_ratio: 0.017679295108390693  # -
       out_of_plane_bending_6:
-        frequency: 195.13050928137676  # Hz
-        damping_ratio: 0.025448508310715306  # -
+        frequency: 189.9130664998497  # Hz
+        damping_ratio: 0.020922704375929205  # -
+      in_plane_bending_6:
+        frequency: 190.0754818324092  # Hz
+        damping_ratio: 0.016328457870506588  # -
       out_of_plane_bending_7:
-        frequency: 210.9132594533646  # Hz
-        damping_ratio: 0.029388076677343535  # -
+        frequency: 203.92888799841833  # Hz
+        damping_ratio: 0.026529549073711967  # -
       in_plane_bending_7:
-        frequency: 212.2728721325218  # Hz
-        damping_ratio: 0.02577337035742077  # -
+        frequency: 205.98271460120094  # Hz
+        damping_ratio: 0.024323435940094822  # -
   - pressure: 210000.0  # Pa
     modes:
       out_of_plane_translation:
-        frequency: 42.668343990748475  # Hz
-        damping_ratio: 0.03258954422878164  # -
+        frequency: 38.7013167659035  # Hz
+        damping_ratio: 0.023189597281182625  # -
       out_of_plane_rotation:
-        frequency: 48.9273398939041  # Hz
-        damping_ratio: 0.03728221596932962  # -
+        frequency: 46.84176214584792  # Hz
+        damping_ratio: 0.03249917778362804  # -
       in_plane_rotation:
-        frequency: 49.204803774638314  # Hz
-        damping_ratio: 0.03906611342912602  # -
+        frequency: 49.11760718015347  # Hz
+        damping_ratio: 0.03917976127983119  # -
       in_plane_translation:
-        frequency: 73.79609518699682  # Hz
-        damping_ratio: 0.03294742903822098  # -
+        frequency: 73.06376407837601  # Hz
+        damping_ratio: 0.03023711198454158  # -
       out_of_plane_bending_2:
-        frequency: 88.1546074217391  # Hz
-        damping_ratio: 0.029718601176370107  # -
+        frequency: 87.88900282451631  # Hz
+        damping_ratio: 0.027038180796463175  # -
       in_plane_bending_2:
-        frequency: 93.89532739123973  # Hz
-        damping_ratio: 0.023082598670175137  # -
+        frequency: 93.58960280189717  # Hz
+        damping_ratio: 0.020690664733141302  # -
       in_plane_bending_3:
-        frequency: 114.74323200941221  # Hz
-        damping_ratio: 0.017750503323904602  # -
+        frequency: 114.30064527260568  # Hz
+        damping_ratio: 0.015056661260713833  # -
       out_of_plane_bending_3:
-        frequency: 125.11331782182984  # Hz
-        damping_ratio: 0.0253789909274579  # -
+        frequency: 124.33832586292175  # Hz
+        damping_ratio: 0.021065722790745083  # -
       in_plane_bending_4:
-        frequency: 136.82136457243885  # Hz
-        damping_ratio: 0.01624137315799607  # -
+        frequency: 135.8441287774828  # Hz
+        damping_ratio: 0.013055295514005784  # -
       out_of_plane_bending_4:
-        frequency: 148.33324987303575  # Hz
-        damping_ratio: 0.02454671716046464  # -
+        frequency: 146.35313206221673  # Hz
+        damping_ratio: 0.019029692196982542  # -
       in_plane_bending_5:
-        frequency: 158.5908558640292  # Hz
-        damping_ratio: 0.017250696354017325  # -
+        frequency: 156.6361192453914  # Hz
+        damping_ratio: 0.013827415843781006  # -
       out_of_plane_bending_5:
-        frequency: 165.94091061897973  # Hz
-        damping_ratio: 0.025814443526918723  # -
+        frequency: 162.48553069082732  # Hz
+        damping_ratio: 0.019941428466646264  # -
       in_plane_bending_6:
-        frequency: 179.0772736029184  # Hz
-        damping_ratio: 0.02085503773414554  # -
+        frequency: 175.5622448994391  # Hz
+        damping_ratio: 0.017872373106533248  # -
       out_of_plane_bending_6:
-        frequency: 181.7923225546462  # Hz
-        damping_ratio: 0.02860756948219741  # -
+        frequency: 176.7512965831924  # Hz
+        damping_ratio: 0.02342102179782392  # -
       out_of_plane_bending_7:
-        frequency: 197.53940890959475  # Hz
-        damping_ratio: 0.032539122303185876  # -
+        frequency: 191.0902319601323  # Hz
+        damping_ratio: 0.02909379847514123  # -
       in_plane_bending_7:
-        frequency: 197.78192621725515  # Hz
-        damping_ratio: 0.02729186998591395  # -
+        frequency: 192.295263662351  # Hz
+        damping_ratio: 0.02559700452519981  # -
 static:
   - pressure: 260000.0  # Pa
     flat:
-      deflection: [0.0035180393302617747, 0.00927702241229681, 0.013278070272271911, 0.01692323082910266, 0.02064971900418212, 0.024035075578499907]  # m
-      fz: [787.9752828950141, 2494.6520223356556, 3765.1186131533827, 4905.615236657355, 6110.119323891092, 7237.519980697779]  # N
+      deflection: [0.0035182300253323606, 0.009306299904463387, 0.013337679312910463, 0.017024605382132206, 0.020799484256893732, 0.024281903214538714]  # m
+      fz: [784.4825701730691, 2488.9280788360606, 3757.3547378627995, 4899.243083092174, 6099.562856155032, 7237.843828488738]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0035180393302617747, 0.007429400626062545, 0.010354425619861664, 0.01321625928874551, 0.01635190273909107, 0.019835692361568423]  # m
-      fz: [735.6296076178762, 1760.197698926045, 2539.0173055490086, 3255.3225586800436, 4027.0082933716208, 4824.977104739595]  # N
+      deflection: [0.0035182300253323606, 0.007449596466076512, 0.010390735107969843, 0.013268477144033446, 0.01644616356639453, 0.019964883275512955]  # m
+      fz: [732.4882110110398, 1757.5420130182715, 2537.0076176278644, 3250.120358231527, 4026.5069280454477, 4824.975261261932]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0035180393302617747, 0.009023515706897998, 0.013598652355586056, 0.0184609761622953, 0.023134115594146694, 0.030623783846326948]  # m
-      fz: [546.7646791393174, 1536.166542734824, 2321.4069989376812, 3178.161187491744, 3926.737415827301, 4824.953272997153]  # N
+      deflection: [0.0035182300253323606, 0.009039945558481984, 0.013636165763113196, 0.018525371112822594, 0.023233249842955953, 0.030761468269379415]  # m
+      fz: [545.364627195388, 1533.833615695988, 2319.0835126052334, 3175.565312582449, 3928.38677816525, 4824.9496152503925]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
-      deflection: [0.0033210591270571807, 0.016251246348550394, 0.02024320435425256, 0.02350697258094251, 0.026529041992092023, 0.029264383912674673]  # m
-      fz: [353.61865352259485, 3433.756218246816, 4535.410143545922, 5482.883616662948, 6410.862476213034, 7237.4921652400735]  # N
+      deflection: [0.003321727079677412, 0.016407999082916465, 0.02042958764188972, 0.023729898288794005, 0.026791305479908285, 0.029569806488499335]  # m
+      fz: [349.6715675565421, 3439.4172640783936, 4536.512152691454, 5482.493334313512, 6411.2836018076905, 7237.485416689664]  # N
     camber_cleat:
       camber: 0.10471975511965977  # rad
       cleat:
@@ -164,45 +164,45 @@ static:
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0033210591270571807, 0.012723297797702126, 0.01636852978027507, 0.019669857185681924, 0.022865346780571512, 0.02606892315908195]  # m
-      fz: [318.3666436213734, 2085.124266699662, 2822.250605154864, 3504.4134524019937, 4173.406004215884, 4824.979842522307]  # N
+      deflection: [0.003321727079677412, 0.01281588281241589, 0.0164733609563413, 0.019782143338548205, 0.022996558397738395, 0.026226425132419576]  # m
+      fz: [315.545234968756, 2090.265205976606, 2826.5992300555326, 3505.6438377334593, 4173.483147709474, 4824.978501625424]  # N
     rolling:
       - speed: 2.7777777777777777  # m/s
-        deflection: [0.0035180393302617747, 0.00927702241229681, 0.013278070272271911, 0.01692323082910266, 0.02064971900418212, 0.024035075578499907]  # m
-        fz: [787.9752828950141, 2494.6520223356556, 3765.1186131533827, 4905.615236657355, 6110.119323891092, 7237.519980697779]  # N
+        deflection: [0.0035182300253323606, 0.009306299904463387, 0.013337679312910463, 0.017024605382132206, 0.020799484256893732, 0.024281903214538714]  # m
+        fz: [784.4825701730691, 2488.9280788360606, 3757.3547378627995, 4899.243083092174, 6099.562856155032, 7237.843828488738]  # N
       - speed: 27.77777777777778  # m/s
-        deflection: [0.0035180393302617747, 0.00927702241229681, 0.013278070272271911, 0.01692323082910266, 0.02064971900418212, 0.024035075578499907]  # m
-        fz: [827.3740470397648, 2619.3846234524385, 3953.3745438110523, 5150.895998490223, 6415.625290085647, 7599.395979732668]  # N
-    lateral_stiffness: 214179.3544019691  # N/m
-    longitudinal_stiffness: 412884.76217110205  # N/m
-    torsional_stiffness: 5588.630249946221  # N m/rad
+        deflection: [0.0035182300253323606, 0.009306299904463387, 0.013337679312910463, 0.017024605382132206, 0.020799484256893732, 0.024281903214538714]  # m
+        fz: [823.7066986817226, 2613.3744827778637, 3945.22247475594, 5144.205237246782, 6404.540998962784, 7599.736019913175]  # N
+    lateral_stiffness: 186797.14767865028  # N/m
+    longitudinal_stiffness: 411102.688919486  # N/m
+    torsional_stiffness: 5550.4687414414375  # N m/rad
     footprint:
-      length: 0.12146065366682046  # m
-      width: 0.1702484130827329  # m
+      length: 0.12146252100055613  # m
+      width: 0.17029896861760974  # m
   - pressure: 210000.0  # Pa
     flat:
-      deflection: [0.003513014786586943, 0.010156474893577346, 0.014797460450183287, 0.0191231513585043, 0.023440574884699965, 0.027485508704146455]  # m
-      fz: [692.2196092069296, 2417.241037046012, 3687.003678799377, 4872.012333779669, 6102.862698466487, 7237.499888749111]  # N
+      deflection: [0.0035131745398104403, 0.010201011474060126, 0.014891856293161154, 0.019283183315669444, 0.02370280093794709, 0.0278908324008733]  # m
+      fz: [688.0914040332383, 2409.084866312804, 3676.902770504163, 4858.692819524011, 6090.541668421046, 7237.342583733951]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003513014786586943, 0.008030749252682831, 0.011445115065932446, 0.014944370281837373, 0.01877039865373673, 0.02351856708595931]  # m
-      fz: [649.3946643854749, 1687.307782750144, 2457.3715985742824, 3200.3277693775044, 3963.00208178234, 4824.946150051414]  # N
+      deflection: [0.0035131745398104403, 0.008058543439642475, 0.01150132360646932, 0.015025857834065194, 0.01891103251776293, 0.023736901824740995]  # m
+      fz: [646.0005661356547, 1683.049395250853, 2454.792386523206, 3194.4084958837107, 3960.8092432054373, 4824.939831720569]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003513014786586943, 0.009635016602891289, 0.015054320188740939, 0.020654237657241743, 0.02829119848710176, 0.033251191027131255]  # m
-      fz: [496.7407463886494, 1449.919097167297, 2273.1128478996807, 2957.7189403826483, 4022.002063715607, 4825.003520252361]  # N
+      deflection: [0.0035131745398104403, 0.009658290690078489, 0.015110844046992129, 0.020745719037743752, 0.02840457842090533, 0.03339616368736652]  # m
+      fz: [495.08421116484124, 1446.8825210042924, 2270.750610660118, 2957.676352217726, 4009.010113437117, 4824.995207908305]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
-      deflection: [0.0033207947500970905, 0.018058428831043374, 0.02268696027460642, 0.026438462608618946, 0.02975774722571791, 0.03293860027156176]  # m
-      fz: [312.0968052941137, 3381.530080135818, 4505.211678002134, 5491.748291333241, 6358.685966371174, 7237.501886740133]  # N
+      deflection: [0.0033213788610740127, 0.018275263820041385, 0.02294906577913405, 0.026748140889578515, 0.03012212516429366, 0.03338511068611099]  # m
+      fz: [307.8272777540258, 3387.4208145556336, 4507.107024678093, 5490.602336614731, 6354.487049495148, 7237.81051612826]  # N
     camber_cleat:
       camber: 0.10471975511965977  # rad
       cleat:
@@ -210,21 +210,21 @@ static:
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0033207947500970905, 0.014151420512200866, 0.01839945197870416, 0.022352909765843733, 0.026113214056933842, 0.03005383356232936]  # m
-      fz: [278.78442390173126, 2048.500093893493, 2780.705367716711, 3485.079237717876, 4131.892476391458, 4824.992328012487]  # N
+      deflection: [0.0033213788610740127, 0.014277455651636808, 0.018547676540972877, 0.02251910336705659, 0.02630627344759854, 0.030298568619270806]  # m
+      fz: [275.82042658525876, 2053.515302275027, 2784.761300029531, 3486.547393035086, 4131.060633774677, 4824.9917552033985]  # N
     rolling:
       - speed: 2.7777777777777777  # m/s
-        deflection: [0.003513014786586943, 0.010156474893577346, 0.014797460450183287, 0.0191231513585043, 0.023440574884699965, 0.027485508704146455]  # m
-        fz: [692.2196092069296, 2417.241037046012, 3687.003678799377, 4872.012333779669, 6102.862698466487, 7237.499888749111]  # N
+        deflection: [0.0035131745398104403, 0.010201011474060126, 0.014891856293161154, 0.019283183315669444, 0.02370280093794709, 0.0278908324008733]  # m
+        fz: [688.0914040332383, 2409.084866312804, 3676.902770504163, 4858.692819524011, 6090.541668421046, 7237.342583733951]  # N
       - speed: 27.77777777777778  # m/s
-        deflection: [0.003513014786586943, 0.010156474893577346, 0.014797460450183287, 0.0191231513585043, 0.023440574884699965, 0.027485508704146455]  # m
-        fz: [726.8305896672761, 2538.1030888983128, 3871.3538627393464, 5115.612950468652, 6408.005833389811, 7599.374883186567]  # N
-    lateral_stiffness: 194268.5416233163  # N/m
-    longitudinal_stiffness: 389232.74911472196  # N/m
-    torsional_stiffness: 6225.888421500428  # N m/rad
+        deflection: [0.0035131745398104403, 0.010201011474060126, 0.014891856293161154, 0.019283183315669444, 0.02370280093794709, 0.0278908324008733]  # m
+        fz: [722.4959742349002, 2529.5391096284443, 3860.7479090293714, 5101.627460500212, 6395.068751842098, 7599.209712920649]  # N
+    lateral_stiffness: 165624.15827029085  # N/m
+    longitudinal_stiffness: 387928.02955736744  # N/m
+    torsional_stiffness: 6023.191914619827  # N m/rad
     footprint:
-      length: 0.12125893322983887  # m
-      width: 0.18469420078775528  # m
+      length: 0.12125413140095623  # m
+      width: 0.1847874158280604  # m
 operating:
   nominal_pressure: 260000.0  # Pa
   nominal_load: 4825.0  # N
@@ -252,68 +252,68 @@ provenance:
 # basic_data_sha256 is the SHA-256 of the first document's bytes and the preprocessing
 # version matches. Values are SI; their meaning is documented by the model.
 preprocessed:
-  basic_data_sha256: "d795f9ed1efc9c5477debdb6200363f90f90cc707952cd62785d24b98788fd14"
+  basic_data_sha256: "f4732584239a7f01aa43bebdfcf495c742a583335e3500effaff9d219d0d6450"
   preprocessing_version: "1"
   hand_parameterized: false
   internal:
     belt_radius_m: 0.30569999999999997
     belt_width_m: 0.1739
-    belt_pressure_width_m: 0.11028107645981883
-    belt_pressure_width_pressure_sensitivity: -0.857606728626987
+    belt_pressure_width_m: 0.132180837606593
+    belt_pressure_width_pressure_sensitivity: -0.7763876938755733
     belt_mass_kg: 6.688309049726468
     belt_reference_pressure_pa: 260000.0
-    belt_radial_stiffness_n_m2: 138949.2221587638
-    belt_radial_stiffness_quadratic_n_m3: 23115778.497996002
+    belt_radial_stiffness_n_m2: 129805.19615393272
+    belt_radial_stiffness_quadratic_n_m3: 21620532.109912407
     belt_radial_stiffness_cubic_n_m4: 0.0
-    belt_radial_damping_n_s_m2: 124.76339434063556
-    belt_radial_maxwell_stiffness_n_m2: 6947.46110793819
-    belt_radial_maxwell_damping_n_s_m2: 13.894922215876381
-    belt_radial_friction_stiffness_n_m2: 1158373.9923113813
-    belt_radial_friction_force_n_m: 1158.3739923113812
-    belt_radial_pressure_sensitivity: 5.155830830616649
-    belt_radial_damping_pressure_sensitivity: -0.1839544236418517
-    belt_radial_friction_stiffness_pressure_sensitivity: -0.043021179311688855
-    belt_radial_stiffness_quadratic_pressure_sensitivity: -0.07482275202714402
-    belt_radial_friction_force_pressure_sensitivity: -0.04302117931169001
-    belt_tangential_stiffness_n_m2: 364034.84710490005
+    belt_radial_damping_n_s_m2: 108.4174997365147
+    belt_radial_maxwell_stiffness_n_m2: 6490.259807696636
+    belt_radial_maxwell_damping_n_s_m2: 12.980519615393272
+    belt_radial_friction_stiffness_n_m2: 1143393.4137637515
+    belt_radial_friction_force_n_m: 1143.3934137637516
+    belt_radial_pressure_sensitivity: 5.161746566507641
+    belt_radial_damping_pressure_sensitivity: -0.047477033412510576
+    belt_radial_friction_stiffness_pressure_sensitivity: 0.01776128203628016
+    belt_radial_stiffness_quadratic_pressure_sensitivity: 0.04506244154823831
+    belt_radial_friction_force_pressure_sensitivity: 0.017761282036280735
+    belt_tangential_stiffness_n_m2: 362705.3804018624
     belt_tangential_stiffness_quadratic_n_m3: 0.0
     belt_tangential_stiffness_cubic_n_m4: 0.0
-    belt_tangential_damping_n_s_m2: 81.31302102350624
+    belt_tangential_damping_n_s_m2: 81.38835621940437
     belt_tangential_maxwell_stiffness_n_m2: 0.0
     belt_tangential_maxwell_damping_n_s_m2: 0.0
     belt_tangential_friction_stiffness_n_m2: 0.0
     belt_tangential_friction_force_n_m: 0.0
-    belt_tangential_pressure_sensitivity: 0.44581414124474195
-    belt_tangential_damping_pressure_sensitivity: -0.17900375333137533
-    belt_tangential_friction_stiffness_pressure_sensitivity: 0.44581414124474195
-    belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.44581414124474195
+    belt_tangential_pressure_sensitivity: 0.44528477457532556
+    belt_tangential_damping_pressure_sensitivity: -0.18010737013032535
+    belt_tangential_friction_stiffness_pressure_sensitivity: 0.44528477457532556
+    belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.44528477457532556
     belt_tangential_friction_force_pressure_sensitivity: 0.0
-    belt_lateral_stiffness_n_m2: 280913.9273831417
+    belt_lateral_stiffness_n_m2: 235729.71500097166
     belt_lateral_stiffness_quadratic_n_m3: 0.0
     belt_lateral_stiffness_cubic_n_m4: 0.0
-    belt_lateral_damping_n_s_m2: 62.24774216191218
+    belt_lateral_damping_n_s_m2: 41.21633383335565
     belt_lateral_maxwell_stiffness_n_m2: 0.0
     belt_lateral_maxwell_damping_n_s_m2: 0.0
     belt_lateral_friction_stiffness_n_m2: 0.0
     belt_lateral_friction_force_n_m: 0.0
-    belt_lateral_pressure_sensitivity: 0.5672121848997901
-    belt_lateral_damping_pressure_sensitivity: 0.11706326568836146
-    belt_lateral_friction_stiffness_pressure_sensitivity: 0.5672121848997901
-    belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.5672121848997901
+    belt_lateral_pressure_sensitivity: 0.6580614104295898
+    belt_lateral_damping_pressure_sensitivity: 0.24545448547154283
+    belt_lateral_friction_stiffness_pressure_sensitivity: 0.6580614104295898
+    belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.6580614104295898
     belt_lateral_friction_force_pressure_sensitivity: 0.0
     belt_torsion_to_rim_stiffness_n_rad: 0.0
-    belt_torsion_to_rim_damping_n_s_rad: 1.5900535627980212
+    belt_torsion_to_rim_damping_n_s_rad: 2.273484269376851
     belt_torsion_to_rim_pressure_sensitivity: 0.0
-    belt_torsion_to_rim_damping_pressure_sensitivity: -0.6436057734692253
-    belt_bending_to_rim_stiffness_n_rad: 1002.2044493685779
+    belt_torsion_to_rim_damping_pressure_sensitivity: -0.4570891308671182
+    belt_bending_to_rim_stiffness_n_rad: 993.8678937854856
     belt_bending_to_rim_damping_n_s_rad: 0.0
-    belt_bending_to_rim_pressure_sensitivity: 1.4278979816282078
+    belt_bending_to_rim_pressure_sensitivity: 1.4234603992132955
     belt_bending_to_rim_damping_pressure_sensitivity: 0.0
     belt_extension_stiffness_n: 3478000.0
     belt_extension_pressure_sensitivity: 0.0
-    belt_in_plane_bending_stiffness_n_m2: 165.66127630426925
-    belt_in_plane_bending_pressure_sensitivity: 1.113323896106044
+    belt_in_plane_bending_stiffness_n_m2: 152.68105399808542
+    belt_in_plane_bending_pressure_sensitivity: 1.1128865325281507
     belt_out_of_plane_bending_stiffness_n_m2: 1246.5650770962964
     belt_out_of_plane_bending_pressure_sensitivity: -0.0
-    belt_torsion_stiffness_n_m2: 137.98282788174032
-    belt_torsion_pressure_sensitivity: -1.6268170695571444
+    belt_torsion_stiffness_n_m2: 132.02205688708025
+    belt_torsion_pressure_sensitivity: -1.5361439758251476
