@@ -337,45 +337,115 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
-// Trapezoids and general convex plane quads: the strain at every Gauss point is the uniform
-// Green-Lagrange tensor in that point's axes, for any A (the kinematic patch test); the axes turn
-// with the meridional line (by the angle between the edges 0-2 and 1-3 across the element), so
-// the energy is the fixed-axes value only for an isotropic A. Tolerances as above.
-TEST(MembraneQuadPatch, AnyPlaneQuadReproducesUniformStrainAndIsotropicEnergy) {
+// A grid quad of the tire as a chord quad of an annular sector: radii r0 < r1 along y, half
+// angle alpha about the y axis, in the x-y plane; corners (i, j), (i+1, j), (i, j+1), (i+1, j+1).
+Quad sector(double r0, double r1, double alpha) {
+  const double sa = std::sin(alpha), ca = std::cos(alpha);
+  return plane_quad({{{-r0 * sa, r0 * ca}, {r0 * sa, r0 * ca}, {-r1 * sa, r1 * ca}, {r1 * sa, r1 * ca}}});
+}
+// nodes of x_ref moved in-plane: each corner radially by dr and turned about the origin by dpsi
+// (its ring's values: corners 0, 1 on ring 0, corners 2, 3 on ring 1)
+Quad ring_motion(const Quad& x_ref, const std::array<double, 2>& dr, const std::array<double, 2>& dpsi) {
+  Quad x = x_ref;
+  for (int a = 0; a < 4; ++a) {
+    const Vector2d p = x_ref.segment<2>(3 * a);
+    const int ring = a < 2 ? 0 : 1;
+    const double r = p.norm() + dr[static_cast<size_t>(ring)], th = std::atan2(p.y(), p.x()) + dpsi[static_cast<size_t>(ring)];
+    x.segment<2>(3 * a) = Vector2d(r * std::cos(th), r * std::sin(th));
+  }
+  return x;
+}
+
+// The polar states of a sector quad, for the cord-stiff and the hoop-stiff laminates of the tire
+// (radial carcass cords, A22 / A66 = 1000; a bead core, A11 / A66 = 1300) and a rubber:
+//  * a uniform expansion (a linear map: every Gauss point the same Green strain, exactly);
+//  * a torsion (the two rings turned by different small angles): a pure shear, no strain along
+//    the chord (the hoop) nor along the meridional line (the cords), to the second order of the
+//    rotation. The Cartesian reading of the natural strains (the exact tensor transform at each
+//    Gauss point, whose axes turn by +-omega across the element) put 2 sin(dw) of the shear onto
+//    the hoop, dw = omega_p - omega_0 (here 0.07 gamma): with A11 ~ 1e3 A66 in the bead that
+//    locked the tire's n >= 1 modes around the circumference (docs/fetire-model.md);
+//  * a radial translation of both rings (u = c e_r): hoop strain along the chord, no strain
+//    along the meridional line, and no shear on average over the element (the Cartesian
+//    reading added E11 sin(dw) at each point).
+// Tolerances: round-off for the linear map (1e-13); the second-order terms of a rotation or
+// translation of 1e-5 against its first-order strain (ratio 1e-5 expected, 1e-4 allowed).
+TEST(MembraneQuadPatch, SectorQuadReproducesThePolarStatesExactly) {
+  const Matrix3d bead = voigt(2.2e8, 3.9e6, 3.0e5, 1.7e5);
+  for (const Quad& x_ref : {sector(0.3, 0.32, kPi / 72), sector(0.2, 0.3, 7.0 * kPi / 180)})
+    for (const Matrix3d& a : {carcass_a(), bead, rubber_a()}) {
+      const Vector2d c = 0.25 * (x_ref.segment<2>(0) + x_ref.segment<2>(3) + x_ref.segment<2>(6) + x_ref.segment<2>(9));
+      const Vector3d axis1(-c.y(), c.x(), 0.0);  // normal to the meridional line at the centre
+      const MembraneQuad k(x_ref, axis1, a);
+      // uniform expansion by 1 %
+      const auto rx = k.evaluate(strained(x_ref, mat2(1.01, 0, 0, 1.01), Matrix3d::Identity(), Vector3d::Zero()), false);
+      const double e = 0.01 + 0.5 * 0.01 * 0.01;
+      for (const Vector3d& eps : rx.strain) EXPECT_LT((eps - Vector3d(e, e, 0.0)).norm(), 1e-13);
+      // torsion: ring 1 turned by 1e-5 against ring 0
+      const auto rt = k.evaluate(ring_motion(x_ref, {0.0, 0.0}, {0.0, 1e-5}), false);
+      for (const Vector3d& eps : rt.strain) {
+        ASSERT_GT(std::abs(eps(2)), 1e-7);
+        EXPECT_LT(std::abs(eps(0)), 1e-4 * std::abs(eps(2))) << "hoop strain from torsion";
+        EXPECT_LT(std::abs(eps(1)), 1e-4 * std::abs(eps(2))) << "cord strain from torsion";
+      }
+      // radial translation of both rings by 1e-5 of the radius; the assumed shear (h for u3)
+      // leaves a shear odd in xi of about alpha / 2 E11 (not a linear field), zero on average
+      const auto rr = k.evaluate(ring_motion(x_ref, {3e-6, 3e-6}, {0.0, 0.0}), false);
+      const double alpha = std::atan2(x_ref(3) - x_ref(0), 2.0 * x_ref(1));
+      double mean_shear = 0.0;
+      for (const Vector3d& eps : rr.strain) {
+        ASSERT_GT(eps(0), 1e-6);
+        EXPECT_LT(std::abs(eps(1)), 1e-4 * eps(0));
+        EXPECT_LT(std::abs(eps(2)), alpha * eps(0)) << "shear from a radial translation";
+        mean_shear += 0.25 * eps(2);
+      }
+      EXPECT_LT(std::abs(mean_shear), 1e-4 * rr.strain[0](0));
+    }
+}
+
+// Uniform (Cartesian) strain on a trapezoid or a general convex quad, where the angle between
+// the chord and the meridional line varies across the element (by dw at a Gauss point against
+// the centre): the strain at each Gauss point is the uniform tensor up to about 2 sin|dw| |eps|
+// (the polar reading above exchanges shear and hoop strain at that order), which vanishes as
+// the mesh is refined on a smooth surface (dw = 2 pi / n_circ / (2 sqrt 3) = 1.4 deg on the
+// default 72 around); on a parallelogram (dw = 0) it is exact (the patch test above). Asserted:
+// the error below 2.5 sin|dw| |eps| at every point (observed up to 2.2 for large shears of the
+// general quad); and the isotropic energy within 2 sin(dw_max) of the exact value with the
+// exact area (observed 0.7 % at dw = 4 deg).
+TEST(MembraneQuadPatch, UniformStrainOnATrapezoidToTheOrderOfItsAngleVariation) {
   Random rnd;
   const std::array<Matrix2d, 3> fs = {mat2(1.3, 0.2, -0.1, 0.9), mat2(1.02, 0.15, 0.05, 1.2),
                                       mat2(0.9, -0.3, 0.25, 1.1)};
-  for (const Quad& x_ref : {trapezoid(), general_convex()})
+  for (const Quad& x_ref : {trapezoid(), general_convex(), sector(0.3, 0.32, kPi / 72)})
     for (const Matrix2d& f : fs) {
       const Matrix3d r = rnd.rotation();
       const Vector3d t = rnd.vector(1.0);
       const Quad x = strained(x_ref, f, r, t);
-      // anisotropic: the strain per point
+      // the chord / meridional-line angle at each Gauss point and at the centre
+      const auto corner = [&](int a) { return Vector3d(x_ref.segment<3>(3 * a)); };
+      const Vector3d u1 = 0.25 * (-corner(0) + corner(1) - corner(2) + corner(3));
+      const Vector3d u2 = 0.25 * (-corner(0) - corner(1) + corner(2) + corner(3));
+      const Vector3d u3 = 0.25 * (corner(0) - corner(1) - corner(2) + corner(3));
+      const double w0 = std::acos(u1.normalized().dot(u2.normalized()));
       const MembraneQuad kc(x_ref, Vector3d(1, 0.2, 0), cord_a_rotated());
       const auto rc = kc.evaluate(x, false);
+      double dw_max = 0.0;
       for (int p = 0; p < 4; ++p) {
+        const Vector2d g = MembraneQuad::gauss_point(p);
+        const Vector3d vv = u1 + g.y() * u3, tt = u2 + g.x() * u3;
+        const double dw = std::abs(std::acos(vv.normalized().dot(tt.normalized())) - w0);
+        dw_max = std::max(dw_max, dw);
         const Vector3d eps = material_strain(f, kc.axis1(p), kc.axis2(p));
-        EXPECT_LT((rc.strain[static_cast<size_t>(p)] - eps).norm(), 1e-13 * (1.0 + eps.norm()));
-        // axis 2 along the meridional line X_,eta through the point
-        const double xi = MembraneQuad::gauss_point(p).x();
-        const Vector3d g_eta = 0.25 * ((1 - xi) * (x_ref.segment<3>(6) - x_ref.segment<3>(0)) +
-                                       (1 + xi) * (x_ref.segment<3>(9) - x_ref.segment<3>(3)));
-        // with axis 1 normal to the centre's meridional line (psi = 0)
-        const Vector3d u2 = 0.25 * (x_ref.segment<3>(6) + x_ref.segment<3>(9) - x_ref.segment<3>(0) -
-                                    x_ref.segment<3>(3));
-        const Vector3d axis1 = u2.cross(Vector3d::UnitZ());
-        const double cos_psi = MembraneQuad(x_ref, axis1, rubber_a()).axis2(p).dot(g_eta.normalized());
-        EXPECT_NEAR(cos_psi, 1.0, 1e-14);
+        EXPECT_LT((rc.strain[static_cast<size_t>(p)] - eps).norm(), 2.5 * std::sin(dw) * eps.norm() + 1e-13)
+            << "point " << p << ", dw " << dw;
       }
-      // isotropic: the energy of the uniform strain, with the exact area
       const MembraneQuad ki(x_ref, Vector3d(1, 0.2, 0), rubber_a());
       const Vector3d eps = material_strain(f, Vector3d(1, 0, 0), Vector3d(0, 1, 0));
-      // plane quad area = |d30 x d21| / 2 (diagonals)
       const Vector2d d30 = x_ref.segment<2>(9) - x_ref.segment<2>(0), d21 = x_ref.segment<2>(6) - x_ref.segment<2>(3);
       const double area = 0.5 * std::abs(d30.x() * d21.y() - d30.y() * d21.x());
       EXPECT_NEAR(ki.area_m2(), area, 1e-14 * area);
       const double w_exact = area * 0.5 * eps.dot(rubber_a() * eps);
-      EXPECT_NEAR(ki.evaluate(x, false).energy, w_exact, 1e-12 * w_exact);
+      EXPECT_NEAR(ki.evaluate(x, false).energy, w_exact, 2.0 * std::sin(dw_max) * w_exact + 1e-15);
     }
 }
 
@@ -590,6 +660,24 @@ TEST(MembraneQuadAnnulus, TorsionOfARubberAnnulus) {
   const AnnulusResult mid = annulus_torsion(72, 8, rubber_a(), Membrane::kQuad);
   const AnnulusResult fine = annulus_torsion(144, 16, rubber_a(), Membrane::kQuad);
   EXPECT_LT(std::abs(mid.error()), 0.02);
+  EXPECT_GT(std::abs(mid.error()) / std::abs(fine.error()), 3.5);
+}
+
+// A hoop-stiff annulus (the default design's bead core: A11 = 1300 A66, A22 = 23 A66): in torsion
+// the hoop strain of the continuum is zero, so again only A66 enters. The polar reading of the
+// quad's natural strains keeps the hoop free in torsion; the Cartesian reading it replaced put
+// 2 sin(dw) of the shear on the hoop and locked: +328 % / +82 % / +20.5 % at 36 x 4 / 72 x 8 /
+// 144 x 16 (measured with it, 2026-12-18; now -0.51 / -0.13 / -0.03 %, the radial-cord
+// annulus's figures). Asserted: within 1 % at 72 x 8 and second order.
+TEST(MembraneQuadAnnulus, TorsionOfAHoopStiffAnnulusDoesNotLock) {
+  const Matrix3d bead = voigt(2.2e8, 3.9e6, 3.0e5, 1.7e5);
+  const AnnulusResult coarse = annulus_torsion(36, 4, bead, Membrane::kQuad);
+  const AnnulusResult mid = annulus_torsion(72, 8, bead, Membrane::kQuad);
+  const AnnulusResult fine = annulus_torsion(144, 16, bead, Membrane::kQuad);
+  std::printf("hoop-stiff annulus torsion: quad error 36x4 %+.3e, 72x8 %+.3e, 144x16 %+.3e\n", coarse.error(),
+              mid.error(), fine.error());
+  EXPECT_LT(std::abs(mid.error()), 0.01);
+  EXPECT_GT(std::abs(coarse.error()) / std::abs(mid.error()), 3.5);
   EXPECT_GT(std::abs(mid.error()) / std::abs(fine.error()), 3.5);
 }
 

@@ -434,29 +434,48 @@ MembraneQuad::MembraneQuad(const Positions& x_ref, const Eigen::Vector3d& axis1_
     const Vector3d vv = d * pt.v, tt = d * pt.t, pp = d * pt.p, qq = d * pt.q;
     pt.ref << vv.squaredNorm(), tt.squaredNorm(), pp.dot(qq);
 
-    // reference frame at the point: covariant G_xi = vv, G_eta = tt; contravariant G^a
+    // reference frame at the point: Jacobian weight, normal, and the meridional line tt
     const Vector3d m = vv.cross(tt);
     const double w = m.norm();
     w_[static_cast<size_t>(ip)] = w;
     area_ += w;
     const Vector3d n = m / w;
-    Matrix2d gm;
-    gm << vv.dot(vv), vv.dot(tt), vv.dot(tt), tt.dot(tt);
-    const Matrix2d gi = gm.inverse();
-    const Vector3d gup_xi = gi(0, 0) * vv + gi(0, 1) * tt;
-    const Vector3d gup_eta = gi(1, 0) * vv + gi(1, 1) * tt;
     const Vector3d m2 = tt.normalized();
     const Vector3d m1 = m2.cross(n);
-    const Vector3d e1 = (cpsi * m1 + spsi * m2) / rpsi;
-    const Vector3d e2 = n.cross(e1);
-    e1_[static_cast<size_t>(ip)] = e1;
-    e2_[static_cast<size_t>(ip)] = e2;
+    e1_[static_cast<size_t>(ip)] = (cpsi * m1 + spsi * m2) / rpsi;
+    e2_[static_cast<size_t>(ip)] = n.cross(e1_[static_cast<size_t>(ip)]);
     n_[static_cast<size_t>(ip)] = n;
+
+    // Polar reading of the natural strains (see the header): the chord vv and the meridional
+    // line tt through the point are material lines, whose reference angle omega_p differs
+    // from the centre's omega_0 only because the chord is straight. k2 = 2 E_xieta measures
+    // d(P . Q) = d(|P||Q|) cos(omega_p) - |P||Q| sin(omega_p) d(omega); the same angle change
+    // d(omega) at the centre's angle gives
+    //   k2* = b k2 + |P||Q| (cos w0 - b cos wp) (k0 / |P|^2 + k1 / |Q|^2),  b = sin w0 / sin wp,
+    // and the strains are then transformed exactly as at the centre, with the point's lengths.
+    const double lv = vv.norm(), lt = tt.norm();
+    const double cos_p = vv.dot(tt) / (lv * lt), sin_p = std::sqrt(std::max(0.0, 1.0 - cos_p * cos_p));
+    const double cos_0 = u1.dot(u2) / (u1.norm() * u2.norm()), sin_0 = std::sqrt(std::max(0.0, 1.0 - cos_0 * cos_0));
+    const double b = sin_0 / sin_p, a = cos_0 - b * cos_p;
+    Matrix3d polar = Matrix3d::Identity();
+    polar.row(2) << a * lt / lv, a * lv / lt, b;
+    // covariant basis of the centre's directions with the point's lengths, its contravariant
+    // basis, and the material axes at psi from the centre's m1
+    const Vector3d gx = lv * u1.normalized(), ge = lt * m2c;
+    Matrix2d gm;
+    gm << gx.dot(gx), gx.dot(ge), gx.dot(ge), ge.dot(ge);
+    const Matrix2d gi = gm.inverse();
+    const Vector3d gup_xi = gi(0, 0) * gx + gi(0, 1) * ge;
+    const Vector3d gup_eta = gi(1, 0) * gx + gi(1, 1) * ge;
+    const Vector3d e1 = (cpsi * m1c + spsi * m2c) / rpsi;
+    const Vector3d e2 = n0.cross(e1);
     const double c11 = e1.dot(gup_xi), c12 = e1.dot(gup_eta);
     const double c21 = e2.dot(gup_xi), c22 = e2.dot(gup_eta);
-    pt.tmat << c11 * c11, c12 * c12, c11 * c12,  //
-        c21 * c21, c22 * c22, c21 * c22,         //
+    Matrix3d t;
+    t << c11 * c11, c12 * c12, c11 * c12,  //
+        c21 * c21, c22 * c22, c21 * c22,   //
         2.0 * c11 * c21, 2.0 * c12 * c22, c11 * c22 + c12 * c21;
+    pt.tmat = t * polar;
   }
 }
 

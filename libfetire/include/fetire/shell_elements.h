@@ -138,19 +138,31 @@ std::array<MembraneTriangle, 4> membrane_quad_triangles(const Eigen::Matrix<doub
 /// centre shear of the classical ANS quad). Five strain parameters (two per normal strain, one
 /// shear) against 8 - 3 in-plane degrees of freedom: no spurious zero-energy (hourglass) mode.
 ///
-/// Material axes follow the meridional grid line through each Gauss point: with
-/// n = unit(X_,xi x X_,eta), m2 = unit(X_,eta) and m1 = m2 x n there (reference),
-/// e1 = cos(psi) m1 + sin(psi) m2 and e2 = n x e1, where psi is the fixed angle that
-/// axis1_direction makes with m1 at the centre. With psi = 0 (axis 1 normal to the meridional
-/// line, as on the tire, where it is the circumferential tangent) the cord strain is exactly
-/// E22 = E_etaeta / |X_,eta|^2: a ring rotating about the spin axis does not stretch the
-/// straight line between equal-angle points of two rings to first order, so torsion puts no
-/// strain on the cords (the material is polar-orthotropic, as the tire's is; fixed axes per
-/// element would rotate the shear into E22 by the edge angle and lock like the triangles).
-/// Per Gauss point, eps = [E11, E22, 2 E12] = T [E_xixi, E_etaeta, 2 E_xieta] with
-/// c_ia = e_i . G^a (G^a the contravariant reference basis) and
-///   T = [[c11^2, c12^2, c11 c12], [c21^2, c22^2, c21 c22],
-///        [2 c11 c21, 2 c12 c22, c11 c22 + c12 c21]].
+/// Polar reading of the natural strains. On the tire a grid quad is the chord quad of an
+/// annular sector: the chord (X_,xi) and the meridional line through a Gauss point (X_,eta, a
+/// ray of the sector) are material lines, the hoop and the cords, orthogonal on the tire but
+/// at an angle omega_p = 90 deg -+ dw in the quad, only because the chord is straight
+/// (dw = (pi / n_circ) / sqrt 3 at the Gauss points). The natural strains are therefore read
+/// as strains of those two lines, with the angle frozen at the centre's omega_0:
+///   E_xixi / |X_,xi|^2 is the strain along the chord, E_etaeta / |X_,eta|^2 along the line;
+///   the shear is the change of the angle between them, d(P . Q) = d(|P||Q|) cos(omega_p)
+///   - |P||Q| sin(omega_p) d(omega), re-expressed at omega_0:
+///     k2* = b k2 + |P||Q| (cos omega_0 - b cos omega_p) (k0 / |P|^2 + k1 / |Q|^2),
+///     b = sin omega_0 / sin omega_p, (k0, k1, k2) = (E_xixi, E_etaeta, 2 E_xieta),
+///   and [E_xixi, E_etaeta, k2*] is transformed to the material axes (e1, e2) exactly as at the
+///   centre, with the point's lengths |X_,xi|, |X_,eta|: c_ia = e_i . G*^a, G*_xi =
+///   |X_,xi| unit(U1), G*_eta = |X_,eta| unit(U2), e1 = cos(psi) m1 + sin(psi) m2, e2 = n x e1,
+///   m2 = unit(U2), m1 = m2 x n at the centre, psi the angle axis1_direction makes with m1;
+///     T = [[c11^2, c12^2, c11 c12], [c21^2, c22^2, c21 c22],
+///          [2 c11 c21, 2 c12 c22, c11 c22 + c12 c21]] * P,   P = I but row 3 = (b-terms above).
+/// Why: the exact tensor transform at each Gauss point (axes turning with the meridional line)
+/// reads a torsion of the rings (a pure shear gamma) as a hoop strain of 2 sin(dw) gamma / 2,
+/// and a ring translation along the rays (a pure hoop strain) as a shear. With the hoop 1000
+/// times stiffer than the shear (the bead core, the steel belts) that locked: a bead-core
+/// annulus in torsion came out +82 % stiff at 72 x 8, and the default tire's n >= 1 modes
+/// converged around the circumference only from 2-5 % above (docs/fetire-model.md). With
+/// psi = 0 (axis 1 the hoop, as on the tire) torsion puts neither hoop nor cord strain.
+/// Per Gauss point eps = [E11, E22, 2 E12] = T [E_xixi, E_etaeta, 2 E_xieta].
 /// Energy W = sum_p w_p eps_p^T A eps_p / 2 over the 2 x 2 Gauss points, w_p = |X_,xi x X_,eta|
 /// at p (Gauss weights 1), N_p = A eps_p. Every natural strain is a quadratic form of the node
 /// positions (k = sum_ab M_ab x_a . x_b / 2 - const), so with B_p = d eps_p / dx:
@@ -158,16 +170,16 @@ std::array<MembraneTriangle, 4> membrane_quad_triangles(const Eigen::Matrix<doub
 /// s_p = T_p^T N_p (the natural-component stress resultants).
 ///
 /// What holds (tests/test_membrane_quad.cpp):
-///  * plane quad of any shape (parallelogram, trapezoid, general convex): every uniform
-///    deformation gradient gives the exact uniform Green-Lagrange tensor at every Gauss point
-///    (the kinematic patch test), and the reference area is exact.
-///  * parallelogram: the material axes are uniform, so any uniform strain stores exactly
+///  * parallelogram (omega_p = omega_0): every uniform deformation gradient gives the exact
+///    uniform Green-Lagrange tensor at every Gauss point and any uniform strain stores exactly
 ///    area eps^T A eps / 2 for any A (A12 != A66, A16, A26 != 0) and any axis1 (patch test).
-///  * trapezoid (the tire's grid quads are plane isosceles trapezoids): the same for every A
-///    whose energy does not depend on the in-plane axis angle (isotropic); for an anisotropic A
-///    the axes turn with the meridional line across the element (by the edge angle, 2 pi / n_circ
-///    on the tire), and the energy is the 2 x 2 Gauss integral of that polar-orthotropic
-///    material, not that of fixed axes.
+///  * sector quad (the tire's grid quads): the polar states exactly: a uniform expansion, a
+///    torsion of the rings (no hoop or cord strain), a translation along the rays (no cord
+///    strain; the assumed shear leaves a shear odd in xi, zero on average).
+///  * trapezoid or general convex plane quad: a uniform (Cartesian) strain is reproduced to
+///    about 2 sin|omega_p - omega_0| |eps| at each point, which vanishes under refinement of a
+///    smooth mesh; the reference area is exact. axis1(p), axis2(p), normal(p) report the
+///    point's own frame (m2 along X_,eta there).
 ///  * warped (non-plane) reference quad: rigid-body invariance, zero reference strain and exact
 ///    derivatives hold; an in-plane uniform map is reproduced up to a relative strain error of
 ///    second order in the warp (about 4 (delta / L)^2 for corners +-delta off the plane of a
