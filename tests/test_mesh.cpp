@@ -141,7 +141,8 @@ TEST(Mesh, ShellAreaConvergesToTheSurfaceOfRevolutionAtSecondOrder) {
   // node counts must divide it by about 4 (observed order > 1.75). The meridional rows sit on
   // the region ends with whole segment counts per region (meridional_rows), so the rows of
   // 25 and 49 nodes are not nested and the error constant shifts a little between levels:
-  // 1.79 at the first level of the 205/55 R16, 1.8-2.2 beyond.
+  // 2.37 at the first level of the 205/55 R16 (its 25 rows leave the sidewall one 28 mm
+  // segment, as the rim's interval takes two), 1.8-2.2 beyond.
   for (const TireDesign* d : {&design_205(), &design_torus()}) {
     const double exact = fetire::surface_of_revolution_area(d->cross_section);
     std::vector<double> err;
@@ -154,7 +155,7 @@ TEST(Mesh, ShellAreaConvergesToTheSurfaceOfRevolutionAtSecondOrder) {
     for (std::size_t i = 1; i < err.size(); ++i) {
       const double order = std::log2(err[i - 1] / err[i]);
       EXPECT_GT(order, 1.75) << "level " << i << ": " << err[i - 1] << " -> " << err[i];
-      EXPECT_LT(order, 2.2) << "level " << i << ": " << err[i - 1] << " -> " << err[i];
+      EXPECT_LT(order, 2.5) << "level " << i << ": " << err[i - 1] << " -> " << err[i];
     }
     EXPECT_LT(err.back(), 2e-4);
   }
@@ -299,10 +300,9 @@ TEST(Mesh, MeridionalRowsLieOnEveryRegionEndAndTheTreadEdge) {
           EXPECT_GT(m.sigma_m[j + 1], m.sigma_m[j]) << folder << " " << n_mer << " j " << j;
         }
       }
-      // the region ends always; the tread edge once the meridian is fine enough (at 25 rows the
-      // 225/45 R17 and the 315/80 R22.5 drop it: one more interval would stretch a segment
-      // beyond 1.5 x the uniform spacing)
-      for (double s : n_mer >= 2 * d.mesh.n_mer - 1 ? b : fetire::meridional_breakpoints(d, false)) {
+      // the region ends and the tread edge (every shipped design keeps it at its default 25
+      // rows: no segment beyond 2 x the uniform spacing)
+      for (double s : b) {
         double nearest = 1.0;
         for (double sigma : m.sigma_m) nearest = std::min({nearest, std::abs(sigma - s), std::abs(sigma - (2 * len - s))});
         EXPECT_LT(nearest, tol) << folder << " n_mer " << n_mer << ": no row at s = " << s;
@@ -329,13 +329,15 @@ TEST(Mesh, MeridionalRowsLieOnEveryRegionEndAndTheTreadEdge) {
 }
 
 // The row counts are spent where the segments are longest (greedy minimax, which is optimal
-// for equal costs per step): no segment is longer than 1.5 x the uniform spacing
-// h = 2 L / (n_mer - 1) (whole counts per interval: at n_mer = 37 the sidewall's 28.1 mm takes
-// 2 segments of 14.1 mm = 1.38 h, a third would leave the crown at 16.5 mm), and at the
+// for equal costs per step), after two segments for the interval at the rim (the bead row is
+// held in position only; fetire/mesh.h): no segment is longer than 2 x the uniform spacing
+// h = 2 L / (n_mer - 1) (at the default 25 rows the sidewall's 28.1 mm stays one segment,
+// 1.84 h, while the bead's 16.2 mm takes two; from 37 rows on within 1.5 h), and at the
 // default 72 x 25 the shortest one is the shortest breakpoint interval (the tread edge to the
 // shoulder end, 4.3 mm), not a sliver.
 TEST(Mesh, MeridionalRowsStayCloseToUniform) {
   const TireDesign& d = design_205();
+  const double bead_end = fetire::meridional_breakpoints(d).front();
   for (int n_mer : {25, 37, 49, 97}) {
     const TireMesh m = fetire::build_mesh(d, settings(24, n_mer));
     const double h = 2 * m.half_length_m / (n_mer - 1);
@@ -344,15 +346,16 @@ TEST(Mesh, MeridionalRowsStayCloseToUniform) {
       longest = std::max(longest, m.sigma_m[j + 1] - m.sigma_m[j]);
       shortest = std::min(shortest, m.sigma_m[j + 1] - m.sigma_m[j]);
     }
-    EXPECT_LT(longest, 1.5 * h) << n_mer;
+    EXPECT_LT(longest, (n_mer >= 37 ? 1.5 : 2.0) * h) << n_mer;
+    EXPECT_LT(m.sigma_m[1], 0.5 * bead_end + 1e-12) << n_mer << ": one segment in the interval at the rim";
     if (n_mer == 25) {
       EXPECT_GT(shortest, 4e-3);
     }
   }
 }
 
-// Too few rows for one segment per interval with no segment longer than 1.5 x the uniform
-// spacing: first the tread edge is dropped, then the rows fall back to uniform spacing; n_mer
+// Too few rows for one segment per interval with no segment longer than 2 x the uniform
+// spacing: first the rim interval's second segment, then the tread edge is dropped, then the rows fall back to uniform spacing; n_mer
 // is always honoured. On the 205/55 R16 (6 region ends and the tread edge per half), 17 rows
 // would fit all 15 intervals but leave the crown 2 segments of 62 mm (2.7 x the uniform 23 mm):
 // region ends only (crown 4 x 31 mm). 13 and fewer rows: uniform.

@@ -101,42 +101,51 @@ std::vector<double> meridional_rows(const TireDesign& design, int n_mer) {
   // intervals of the full meridian: side intervals [b_{k-1}, b_k] (b_0 = 0) on the y < 0 half,
   // their mirrors, and the central one [b_m, 2 L - b_m] across the zenith. Each side interval
   // and its mirror get the same count n_k, so the central count has the parity of n_seg.
-  for (bool with_tread_edge : {true, false}) {
-    const std::vector<double> b = meridional_breakpoints(design, with_tread_edge);
-    const int m = static_cast<int>(b.size());
-    const int central_min = n_seg % 2 == 1 ? 1 : 2;
-    if (n_seg < 2 * m + central_min) continue;  // too few rows for one per interval
-    std::vector<double> length(static_cast<std::size_t>(m) + 1);
-    for (int k = 0; k < m; ++k) length[k] = b[k] - (k == 0 ? 0.0 : b[k - 1]);
-    length[m] = 2.0 * (len - (m == 0 ? 0.0 : b[m - 1]));
-    std::vector<int> count(static_cast<std::size_t>(m) + 1, 1);
-    count[m] = central_min;
-    // greedy minimax: each step spends 2 segments (one per half, or 2 on the central interval)
-    // on the interval with the longest segments; this minimizes the longest segment
-    for (int left = n_seg - 2 * m - central_min; left > 0; left -= 2) {
-      int worst = 0;
-      for (int k = 1; k <= m; ++k)
-        if (length[k] / count[k] > length[worst] / count[worst]) worst = k;
-      count[worst] += worst == m ? 2 : 1;
+  // Candidates in order of preference: with the tread edge, then without; the interval at the
+  // rim with two segments, then with one. The bead row is held in position only, so a single
+  // segment next to it turns about it as a link with no cross of its own region inside: on
+  // the default 205/55 R16 at 25 rows that one segment put out_of_plane_translation 2.3 %
+  // above its converged value (docs/fetire-model.md, "Meridional discretization").
+  for (bool with_tread_edge : {true, false})
+    for (int first_min : {2, 1}) {
+      const std::vector<double> b = meridional_breakpoints(design, with_tread_edge);
+      const int m = static_cast<int>(b.size());
+      if (m == 0 && first_min == 2) continue;
+      const int central_min = n_seg % 2 == 1 ? 1 : 2;
+      const int fixed = 2 * (m + first_min - 1) + central_min;  // the minimum counts
+      if (n_seg < fixed) continue;  // too few rows for the minimum per interval
+      std::vector<double> length(static_cast<std::size_t>(m) + 1);
+      for (int k = 0; k < m; ++k) length[k] = b[k] - (k == 0 ? 0.0 : b[k - 1]);
+      length[m] = 2.0 * (len - (m == 0 ? 0.0 : b[m - 1]));
+      std::vector<int> count(static_cast<std::size_t>(m) + 1, 1);
+      count[m] = central_min;
+      if (m > 0) count[0] = first_min;
+      // greedy minimax: each step spends 2 segments (one per half, or 2 on the central
+      // interval) on the interval with the longest segments; this minimizes the longest segment
+      for (int left = n_seg - fixed; left > 0; left -= 2) {
+        int worst = 0;
+        for (int k = 1; k <= m; ++k)
+          if (length[k] / count[k] > length[worst] / count[worst]) worst = k;
+        count[worst] += worst == m ? 2 : 1;
+      }
+      // on a coarse meridian the minimum counts of the short intervals can starve the long
+      // ones: accept the rows only if no segment exceeds kMaxStretch x the uniform spacing
+      constexpr double kMaxStretch = 2.0;
+      double longest = 0.0;
+      for (int k = 0; k <= m; ++k) longest = std::max(longest, length[k] / count[k]);
+      if (longest > kMaxStretch * 2.0 * len / n_seg) continue;
+      int j = 0;
+      double start = 0.0;
+      for (int k = 0; k < m; ++k) {
+        for (int s = 0; s < count[k]; ++s) sigma[j++] = start + length[k] * s / count[k];
+        start = b[k];
+      }
+      for (int s = 0; s < count[m]; ++s) sigma[j++] = start + length[m] * s / count[m];
+      // the second half mirrors the first exactly: sigma_(n-1-j) = 2 L - sigma_j
+      if (n_mer % 2 == 1) sigma[static_cast<std::size_t>(n_mer / 2)] = len;
+      for (int jj = (n_mer + 1) / 2; jj < n_mer; ++jj) sigma[jj] = 2.0 * len - sigma[n_mer - 1 - jj];
+      return sigma;
     }
-    // on a coarse meridian the one-segment minimum of the short intervals can starve the long
-    // ones: accept the rows only if no segment exceeds kMaxStretch x the uniform spacing
-    constexpr double kMaxStretch = 1.5;
-    double longest = 0.0;
-    for (int k = 0; k <= m; ++k) longest = std::max(longest, length[k] / count[k]);
-    if (longest > kMaxStretch * 2.0 * len / n_seg) continue;
-    int j = 0;
-    double start = 0.0;
-    for (int k = 0; k < m; ++k) {
-      for (int s = 0; s < count[k]; ++s) sigma[j++] = start + length[k] * s / count[k];
-      start = b[k];
-    }
-    for (int s = 0; s < count[m]; ++s) sigma[j++] = start + length[m] * s / count[m];
-    // the second half mirrors the first exactly: sigma_(n-1-j) = 2 L - sigma_j
-    if (n_mer % 2 == 1) sigma[static_cast<std::size_t>(n_mer / 2)] = len;
-    for (int jj = (n_mer + 1) / 2; jj < n_mer; ++jj) sigma[jj] = 2.0 * len - sigma[n_mer - 1 - jj];
-    return sigma;
-  }
   // fallback for very coarse meshes: uniform rows, regions then by segment midpoint
   for (int j = 0; j < n_mer; ++j) sigma[j] = 2.0 * len * j / n_seg;
   return sigma;

@@ -140,15 +140,18 @@ std::vector<double> meridional_breakpoints(const TireDesign& design, bool with_t
 /// mirror-symmetric (sigma_(n_mer-1-j) = 2 L - sigma_j) with exactly n_mer rows.
 ///
 /// The full meridian is cut at the breakpoints b_1 < ... < b_m of meridional_breakpoints() and
-/// their mirrors 2 L - b_k into 2 m + 1 intervals; each gets n_k >= 1 equal segments, mirror
-/// intervals equal counts, sum n_k = n_mer - 1 (the central interval across the zenith takes
-/// the parity of n_mer - 1). The counts are chosen greedily to minimize the longest segment.
-/// Then every segment lies in one region and on one side of the tread edge, so the quad
-/// midpoint rule of the region and tread assignment is exact. When n_mer - 1 is too small for
-/// one segment per interval, or the one-segment minimum of the short intervals would leave a
-/// segment longer than 1.5 x the uniform spacing 2 L / (n_mer - 1), the tread edge is dropped;
-/// failing that again (n_mer below about 2 x regions + 3 on the shipped designs), rows are
-/// uniform in sigma as before.
+/// their mirrors 2 L - b_k into 2 m + 1 intervals; each gets n_k >= 1 equal segments, the two
+/// intervals at the rims n_0 >= 2, mirror intervals equal counts, sum n_k = n_mer - 1 (the
+/// central interval across the zenith takes the parity of n_mer - 1). The counts are chosen
+/// greedily to minimize the longest segment. Then every segment lies in one region and on one
+/// side of the tread edge, so the quad midpoint rule of the region and tread assignment is
+/// exact. Why two at the rim: the bead row is held in position only, so one segment there
+/// turns about it as a link with no bending cross of its region inside, which on the default
+/// design put the out-of-plane modes 2 % above their converged values at 25 rows. When the
+/// minimum counts would leave a segment longer than 2 x the uniform spacing 2 L / (n_mer - 1)
+/// (or do not fit), the rim intervals fall back to one segment, then the tread edge is
+/// dropped (with two, then one at the rim); failing all (n_mer below about 2 x regions + 3 on
+/// the shipped designs), rows are uniform in sigma.
 std::vector<double> meridional_rows(const TireDesign& design, int n_mer);
 
 /// Builds the mesh of `design` with `settings` (design.mesh by default).
