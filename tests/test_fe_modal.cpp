@@ -159,6 +159,40 @@ TEST(FeModal, DefaultDesignRigidBeltModesLieInTheMeasuredBands) {
             std::sqrt(2.0) * named.at("out_of_plane_translation").frequency_hz);
 }
 
+// The mesh criterion: the first 8 distinct mode families, matched by name, change by
+// less than 2 % from the default mesh (72 x 25) to one twice as fine in each direction
+// (144 x 49). Measured 2026-12-18: at most 1.94 % (in_plane_translation, 75.45 -> 73.98 Hz);
+// the next, in_plane_bending_2, 1.85 %. Around the circumference the tire converges to 0.1 %
+// already at 72 (the polar membrane reading); what is left is the meridian's 25 rows. Runtime:
+// two inflations and Lanczos solves, 11880 and 54864 DOF, about 6 s.
+TEST(FeModal, FirstEightModeFamiliesChangeLessThanTwoPercentOnTheMeshTwiceAsFine) {
+  const TireDesign& d = design_205();
+  const auto frequencies = [&](int n_circ, int n_mer) {
+    fetire::MeshSettings s = d.mesh;
+    s.n_circ = n_circ;
+    s.n_mer = n_mer;
+    const FeModel model(d, fetire::build_mesh(d, s));
+    const InflatedState state = inflated(model, d.operating.pressure_pa);
+    fetire::ModalAnalysisOptions o;
+    o.modes = 30;
+    const auto r = fetire::modal_analysis(model, state, o);
+    EXPECT_TRUE(r.converged()) << r.message;
+    return by_name(r);
+  };
+  ASSERT_EQ(d.mesh.n_circ, 72);
+  ASSERT_EQ(d.mesh.n_mer, 25);
+  const auto coarse = frequencies(72, 25), fine = frequencies(144, 49);
+  for (const char* name : {"out_of_plane_translation", "out_of_plane_rotation", "in_plane_rotation",
+                           "in_plane_translation", "out_of_plane_bending_2", "in_plane_bending_2",
+                           "in_plane_bending_3", "out_of_plane_bending_3"}) {
+    ASSERT_TRUE(coarse.count(name) && fine.count(name)) << name;
+    const double change = fine.at(name).frequency_hz / coarse.at(name).frequency_hz - 1.0;
+    std::printf("%-26s %8.2f -> %8.2f Hz  %+.2f %%\n", name, coarse.at(name).frequency_hz, fine.at(name).frequency_hz,
+                100.0 * change);
+    EXPECT_LT(std::abs(change), 0.02) << name;
+  }
+}
+
 // The modal strain energy damping ratio (modal_analysis.h, DESIGN.md section 5)
 //     zeta_r = (1/2) phi^T K_loss phi / phi^T K_T phi
 // against what it stands for: the mode phi sin(w t) with the damping matrix C = K_loss / w
