@@ -6,7 +6,7 @@ identification:
   size: "225/45 R17 91W"
   name: "generic 225/45 R17 91W ultra-high-performance tire built from the passenger_car template (computed by fetire-calc run)"
 geometry:
-  rolling_circumference: 1.9593645750438549  # m
+  rolling_circumference: 1.9583947499709735  # m
   overall_diameter: 0.6344  # m
   section_width: 0.22560074672171238  # m
   rim_diameter: 0.431  # m
@@ -20,7 +20,7 @@ geometry:
     y: [-0.0925, -0.06937499999999999, -0.04625, -0.023125, 0.0, 0.023125, 0.04625, 0.06937499999999999, 0.0925]  # m
     drop: [0.006877034367478552, 0.00266021583935494, 0.001478224659634042, 0.0005471889955616649, 0.0, 0.0005471889955616649, 0.001478224659634042, 0.00266021583935494, 0.006877034367478552]  # m
 mass:
-  total: 9.554727213894955  # kg
+  total: 9.55045959124528  # kg
   belt_fraction: 0.7  # -
 tread:
   rubber_modulus: 6e+06  # Pa
@@ -35,128 +35,128 @@ modal:
   - pressure: 260000.0  # Pa
     modes:
       out_of_plane_translation:
-        frequency: 41.41014817104785  # Hz
-        damping_ratio: 0.02274634830369002  # -
+        frequency: 39.26802611677154  # Hz
+        damping_ratio: 0.02017607371397339  # -
       out_of_plane_rotation:
-        frequency: 49.61456260395867  # Hz
-        damping_ratio: 0.030676325010142426  # -
+        frequency: 46.1883373641685  # Hz
+        damping_ratio: 0.0267970046570816  # -
       in_plane_rotation:
-        frequency: 51.366102955204305  # Hz
-        damping_ratio: 0.03621052069315949  # -
+        frequency: 50.88687781888323  # Hz
+        damping_ratio: 0.0368953289160748  # -
       in_plane_translation:
-        frequency: 77.00565304004168  # Hz
-        damping_ratio: 0.028115673139767084  # -
+        frequency: 75.1052816519835  # Hz
+        damping_ratio: 0.026156267270269044  # -
       out_of_plane_bending_2:
-        frequency: 93.39885292042788  # Hz
-        damping_ratio: 0.024723333487657224  # -
+        frequency: 90.49836290302609  # Hz
+        damping_ratio: 0.021448428278209607  # -
       in_plane_bending_2:
-        frequency: 100.26639914402672  # Hz
-        damping_ratio: 0.018681538235813814  # -
+        frequency: 98.73572885457106  # Hz
+        damping_ratio: 0.016754559027252394  # -
       in_plane_bending_3:
-        frequency: 123.7602256653136  # Hz
-        damping_ratio: 0.013335977764571629  # -
+        frequency: 122.75708039908675  # Hz
+        damping_ratio: 0.012197671100283105  # -
       out_of_plane_bending_3:
-        frequency: 133.3629660921657  # Hz
-        damping_ratio: 0.018972014856124587  # -
+        frequency: 131.38637775845152  # Hz
+        damping_ratio: 0.017331625174982716  # -
       in_plane_bending_4:
-        frequency: 147.78294062959915  # Hz
-        damping_ratio: 0.011420969177049139  # -
+        frequency: 147.00956779283064  # Hz
+        damping_ratio: 0.010651973723796252  # -
       out_of_plane_bending_4:
-        frequency: 157.7070849231809  # Hz
-        damping_ratio: 0.016944165027443097  # -
+        frequency: 156.26378395659233  # Hz
+        damping_ratio: 0.01599029588487741  # -
       in_plane_bending_5:
-        frequency: 170.44297995354472  # Hz
-        damping_ratio: 0.012147671922565842  # -
+        frequency: 169.46193440082897  # Hz
+        damping_ratio: 0.011410835822081323  # -
       out_of_plane_bending_5:
-        frequency: 175.17124706629005  # Hz
-        damping_ratio: 0.017679295108390693  # -
+        frequency: 173.4647080156328  # Hz
+        damping_ratio: 0.016821854732505127  # -
       out_of_plane_bending_6:
-        frequency: 189.9130664998497  # Hz
-        damping_ratio: 0.020922704375929205  # -
+        frequency: 186.54875377804046  # Hz
+        damping_ratio: 0.019995093062040118  # -
       in_plane_bending_6:
-        frequency: 190.0754818324092  # Hz
-        damping_ratio: 0.016328457870506588  # -
+        frequency: 187.6637845241555  # Hz
+        damping_ratio: 0.015657767752402647  # -
       out_of_plane_bending_7:
-        frequency: 203.92888799841833  # Hz
-        damping_ratio: 0.026529549073711967  # -
+        frequency: 196.71917699999264  # Hz
+        damping_ratio: 0.026150288991925997  # -
       in_plane_bending_7:
-        frequency: 205.98271460120094  # Hz
-        damping_ratio: 0.024323435940094822  # -
+        frequency: 199.50722598293132  # Hz
+        damping_ratio: 0.024510191816460507  # -
   - pressure: 210000.0  # Pa
     modes:
       out_of_plane_translation:
-        frequency: 38.7013167659035  # Hz
-        damping_ratio: 0.023189597281182625  # -
+        frequency: 36.54708726403163  # Hz
+        damping_ratio: 0.020439304652404313  # -
       out_of_plane_rotation:
-        frequency: 46.84176214584792  # Hz
-        damping_ratio: 0.03249917778362804  # -
+        frequency: 43.33840509078529  # Hz
+        damping_ratio: 0.028579747800654903  # -
       in_plane_rotation:
-        frequency: 49.11760718015347  # Hz
-        damping_ratio: 0.03917976127983119  # -
+        frequency: 48.70397925405017  # Hz
+        damping_ratio: 0.0398473034980401  # -
       in_plane_translation:
-        frequency: 73.06376407837601  # Hz
-        damping_ratio: 0.03023711198454158  # -
+        frequency: 71.04736802822619  # Hz
+        damping_ratio: 0.02821159014082322  # -
       out_of_plane_bending_2:
-        frequency: 87.88900282451631  # Hz
-        damping_ratio: 0.027038180796463175  # -
+        frequency: 84.80891436417296  # Hz
+        damping_ratio: 0.02355959399916161  # -
       in_plane_bending_2:
-        frequency: 93.58960280189717  # Hz
-        damping_ratio: 0.020690664733141302  # -
+        frequency: 91.93082916962906  # Hz
+        damping_ratio: 0.01858189722267167  # -
       in_plane_bending_3:
-        frequency: 114.30064527260568  # Hz
-        damping_ratio: 0.015056661260713833  # -
+        frequency: 113.2320441513543  # Hz
+        damping_ratio: 0.013780341779574478  # -
       out_of_plane_bending_3:
-        frequency: 124.33832586292175  # Hz
-        damping_ratio: 0.021065722790745083  # -
+        frequency: 122.30523113492865  # Hz
+        damping_ratio: 0.01927601021934637  # -
       in_plane_bending_4:
-        frequency: 135.8441287774828  # Hz
-        damping_ratio: 0.013055295514005784  # -
+        frequency: 135.03381510670266  # Hz
+        damping_ratio: 0.012191475425405418  # -
       out_of_plane_bending_4:
-        frequency: 146.35313206221673  # Hz
-        damping_ratio: 0.019029692196982542  # -
+        frequency: 144.9227694996224  # Hz
+        damping_ratio: 0.01798443661797066  # -
       in_plane_bending_5:
-        frequency: 156.6361192453914  # Hz
-        damping_ratio: 0.013827415843781006  # -
+        frequency: 155.60950146397383  # Hz
+        damping_ratio: 0.013012278931443851  # -
       out_of_plane_bending_5:
-        frequency: 162.48553069082732  # Hz
-        damping_ratio: 0.019941428466646264  # -
+        frequency: 160.77860439999742  # Hz
+        damping_ratio: 0.019017756554680892  # -
       in_plane_bending_6:
-        frequency: 175.5622448994391  # Hz
-        damping_ratio: 0.017872373106533248  # -
+        frequency: 173.16743397471348  # Hz
+        damping_ratio: 0.017159128447088064  # -
       out_of_plane_bending_6:
-        frequency: 176.7512965831924  # Hz
-        damping_ratio: 0.02342102179782392  # -
+        frequency: 173.37631739524716  # Hz
+        damping_ratio: 0.022466642928236698  # -
       out_of_plane_bending_7:
-        frequency: 191.0902319601323  # Hz
-        damping_ratio: 0.02909379847514123  # -
+        frequency: 184.05010800608048  # Hz
+        damping_ratio: 0.028783963545379775  # -
       in_plane_bending_7:
-        frequency: 192.295263662351  # Hz
-        damping_ratio: 0.02559700452519981  # -
+        frequency: 186.1841765384478  # Hz
+        damping_ratio: 0.025923887995930324  # -
 static:
   - pressure: 260000.0  # Pa
     flat:
-      deflection: [0.0035182300253323606, 0.009306299904463387, 0.013337679312910463, 0.017024605382132206, 0.020799484256893732, 0.024281903214538714]  # m
-      fz: [784.4825701730691, 2488.9280788360606, 3757.3547378627995, 4899.243083092174, 6099.562856155032, 7237.843828488738]  # N
+      deflection: [0.003515836388444255, 0.009291613268812369, 0.01343358070031533, 0.01727722532309295, 0.021143766743142216, 0.02481419835815838]  # m
+      fz: [785.4942175947544, 2453.3216088217946, 3717.663845378082, 4886.301472216504, 6079.9031144100345, 7236.84145558435]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0035182300253323606, 0.007449596466076512, 0.010390735107969843, 0.013268477144033446, 0.01644616356639453, 0.019964883275512955]  # m
-      fz: [732.4882110110398, 1757.5420130182715, 2537.0076176278644, 3250.120358231527, 4026.5069280454477, 4824.975261261932]  # N
+      deflection: [0.003515836388444255, 0.007404620298724639, 0.010445839803964335, 0.01347455304393919, 0.01663226037878488, 0.020427772328218005]  # m
+      fz: [738.8541332359295, 1728.6680691336237, 2505.1458569200877, 3257.080443633982, 3997.9845786984224, 4824.969419343577]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0035182300253323606, 0.009039945558481984, 0.013636165763113196, 0.018525371112822594, 0.023233249842955953, 0.030761468269379415]  # m
-      fz: [545.364627195388, 1533.833615695988, 2319.0835126052334, 3175.565312582449, 3928.38677816525, 4824.9496152503925]  # N
+      deflection: [0.003515836388444255, 0.008455686137186356, 0.012772549345141621, 0.01750437293364107, 0.021691735082658786, 0.026323411007911503]  # m
+      fz: [601.2354913971516, 1540.7805789139659, 2306.622746955488, 3215.826069894475, 3820.945631045027, 4824.830583721825]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
-      deflection: [0.003321727079677412, 0.016407999082916465, 0.02042958764188972, 0.023729898288794005, 0.026791305479908285, 0.029569806488499335]  # m
-      fz: [349.6715675565421, 3439.4172640783936, 4536.512152691454, 5482.493334313512, 6411.2836018076905, 7237.485416689664]  # N
+      deflection: [0.0033327459605756566, 0.018663377379223675, 0.022227430711591594, 0.0251894487137108, 0.02788149823081041, 0.03046621639476413]  # m
+      fz: [300.46487149909274, 3894.938347756466, 4851.803029418181, 5698.4814720657705, 6480.586955927052, 7237.496281929838]  # N
     camber_cleat:
       camber: 0.10471975511965977  # rad
       cleat:
@@ -164,45 +164,45 @@ static:
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003321727079677412, 0.01281588281241589, 0.0164733609563413, 0.019782143338548205, 0.022996558397738395, 0.026226425132419576]  # m
-      fz: [315.545234968756, 2090.265205976606, 2826.5992300555326, 3505.6438377334593, 4173.483147709474, 4824.978501625424]  # N
+      deflection: [0.0033327459605756566, 0.014725828964869517, 0.018062230771830518, 0.021076802934922336, 0.02398311434522138, 0.02703316248810042]  # m
+      fz: [266.68307951491005, 2365.9568303741057, 3028.661004778405, 3642.1280846919058, 4223.597349139893, 4825.00702789945]  # N
     rolling:
       - speed: 2.7777777777777777  # m/s
-        deflection: [0.0035182300253323606, 0.009306299904463387, 0.013337679312910463, 0.017024605382132206, 0.020799484256893732, 0.024281903214538714]  # m
-        fz: [784.4825701730691, 2488.9280788360606, 3757.3547378627995, 4899.243083092174, 6099.562856155032, 7237.843828488738]  # N
+        deflection: [0.003515836388444255, 0.009291613268812369, 0.01343358070031533, 0.01727722532309295, 0.021143766743142216, 0.02481419835815838]  # m
+        fz: [785.4942175947544, 2453.3216088217946, 3717.663845378082, 4886.301472216504, 6079.9031144100345, 7236.84145558435]  # N
       - speed: 27.77777777777778  # m/s
-        deflection: [0.0035182300253323606, 0.009306299904463387, 0.013337679312910463, 0.017024605382132206, 0.020799484256893732, 0.024281903214538714]  # m
-        fz: [823.7066986817226, 2613.3744827778637, 3945.22247475594, 5144.205237246782, 6404.540998962784, 7599.736019913175]  # N
-    lateral_stiffness: 186797.14767865028  # N/m
-    longitudinal_stiffness: 411102.688919486  # N/m
-    torsional_stiffness: 5550.4687414414375  # N m/rad
+        deflection: [0.003515836388444255, 0.009291613268812369, 0.01343358070031533, 0.01727722532309295, 0.021143766743142216, 0.02481419835815838]  # m
+        fz: [824.7689284744922, 2575.9876892628845, 3903.547037646986, 5130.61654582733, 6383.898270130537, 7598.683528363568]  # N
+    lateral_stiffness: 166018.41503020065  # N/m
+    longitudinal_stiffness: 404214.1485040575  # N/m
+    torsional_stiffness: 5555.48234780777  # N m/rad
     footprint:
-      length: 0.12146252100055613  # m
-      width: 0.17029896861760974  # m
+      length: 0.12172957728433675  # m
+      width: 0.18186329471191445  # m
   - pressure: 210000.0  # Pa
     flat:
-      deflection: [0.0035131745398104403, 0.010201011474060126, 0.014891856293161154, 0.019283183315669444, 0.02370280093794709, 0.0278908324008733]  # m
-      fz: [688.0914040332383, 2409.084866312804, 3676.902770504163, 4858.692819524011, 6090.541668421046, 7237.342583733951]  # N
+      deflection: [0.0035107357183795165, 0.010194078940421005, 0.015053963847224823, 0.01965736951090919, 0.02425068869911827, 0.028696246382460166]  # m
+      fz: [688.0775277892775, 2363.6980379957586, 3632.3636683967425, 4835.833719615907, 6072.682390144011, 7237.51599640215]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0035131745398104403, 0.008058543439642475, 0.01150132360646932, 0.015025857834065194, 0.01891103251776293, 0.023736901824740995]  # m
-      fz: [646.0005661356547, 1683.049395250853, 2454.792386523206, 3194.4084958837107, 3960.8092432054373, 4824.939831720569]  # N
+      deflection: [0.0035107357183795165, 0.008012420443802805, 0.01159572759180756, 0.015323603169507729, 0.01926992383636869, 0.024493638081958487]  # m
+      fz: [651.0317883930189, 1648.6413141662483, 2419.4085482593405, 3191.1251329195015, 3933.820886160126, 4824.890310254018]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0035131745398104403, 0.009658290690078489, 0.015110844046992129, 0.020745719037743752, 0.02840457842090533, 0.03339616368736652]  # m
-      fz: [495.08421116484124, 1446.8825210042924, 2270.750610660118, 2957.676352217726, 4009.010113437117, 4824.995207908305]  # N
+      deflection: [0.0035107357183795165, 0.009063718013068446, 0.01412434329571557, 0.0194933137967866, 0.024652402632195824, 0.032641600429376694]  # m
+      fz: [541.6130875657566, 1463.69589151669, 2267.299103649481, 3142.6794157750633, 3939.9733049894962, 4825.212215472078]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
-      deflection: [0.0033213788610740127, 0.018275263820041385, 0.02294906577913405, 0.026748140889578515, 0.03012212516429366, 0.03338511068611099]  # m
-      fz: [307.8272777540258, 3387.4208145556336, 4507.107024678093, 5490.602336614731, 6354.487049495148, 7237.81051612826]  # N
+      deflection: [0.0033321228513885893, 0.0186598879677761, 0.023539867827499936, 0.02752227895643491, 0.03109978724212102, 0.03450386364390896]  # m
+      fz: [263.14904578911836, 3330.8195274765862, 4463.777299211215, 5455.577600810134, 6351.038238056683, 7237.4961192779565]  # N
     camber_cleat:
       camber: 0.10471975511965977  # rad
       cleat:
@@ -210,21 +210,21 @@ static:
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0033213788610740127, 0.014277455651636808, 0.018547676540972877, 0.02251910336705659, 0.02630627344759854, 0.030298568619270806]  # m
-      fz: [275.82042658525876, 2053.515302275027, 2784.761300029531, 3486.547393035086, 4131.060633774677, 4824.9917552033985]  # N
+      deflection: [0.0033321228513885893, 0.01652245066380489, 0.020436523370930142, 0.023985264198135813, 0.02758850722584424, 0.03133335227166713]  # m
+      fz: [232.0528261445943, 2332.2115866008708, 3002.3185430221583, 3603.7213931860024, 4203.091894279415, 4824.988084992694]  # N
     rolling:
       - speed: 2.7777777777777777  # m/s
-        deflection: [0.0035131745398104403, 0.010201011474060126, 0.014891856293161154, 0.019283183315669444, 0.02370280093794709, 0.0278908324008733]  # m
-        fz: [688.0914040332383, 2409.084866312804, 3676.902770504163, 4858.692819524011, 6090.541668421046, 7237.342583733951]  # N
+        deflection: [0.0035107357183795165, 0.010194078940421005, 0.015053963847224823, 0.01965736951090919, 0.02425068869911827, 0.028696246382460166]  # m
+        fz: [688.0775277892775, 2363.6980379957586, 3632.3636683967425, 4835.833719615907, 6072.682390144011, 7237.51599640215]  # N
       - speed: 27.77777777777778  # m/s
-        deflection: [0.0035131745398104403, 0.010201011474060126, 0.014891856293161154, 0.019283183315669444, 0.02370280093794709, 0.0278908324008733]  # m
-        fz: [722.4959742349002, 2529.5391096284443, 3860.7479090293714, 5101.627460500212, 6395.068751842098, 7599.209712920649]  # N
-    lateral_stiffness: 165624.15827029085  # N/m
-    longitudinal_stiffness: 387928.02955736744  # N/m
-    torsional_stiffness: 6023.191914619827  # N m/rad
+        deflection: [0.0035107357183795165, 0.010194078940421005, 0.015053963847224823, 0.01965736951090919, 0.02425068869911827, 0.028696246382460166]  # m
+        fz: [722.4814041787414, 2481.8829398955468, 3813.98185181658, 5077.625405596703, 6376.316509651212, 7599.391796222259]  # N
+    lateral_stiffness: 144099.89241747998  # N/m
+    longitudinal_stiffness: 377420.7117718216  # N/m
+    torsional_stiffness: 5725.320116562699  # N m/rad
     footprint:
-      length: 0.12125413140095623  # m
-      width: 0.1847874158280604  # m
+      length: 0.12140456657779936  # m
+      width: 0.1817687422203136  # m
 operating:
   nominal_pressure: 260000.0  # Pa
   nominal_load: 4825.0  # N
@@ -246,74 +246,74 @@ provenance:
     - path: "templates/passenger_car.yaml"
       sha256: "b43e66f364c4193d354e80be4ff9d1d4cd7876c3a1bb131e872802abe7ef0039"
   assumed: ["geometry.rolling_circumference", "mass.belt_fraction", "friction.adhesion", "friction.sliding", "static[0].rolling", "static[1].rolling"]
-  notes: "Computed by the FTire/calc cycle from the FE tire (FETire) of the design: mesh 72 x 25, 13608 DOF, at 2.6 bar and 2.1 bar. Computed: mass.total (FE mesh), modal (FETire/modal, named modes, modal strain energy damping), static flat, cleat_transversal, cleat_longitudinal, camber_flat, camber_cleat (FETire/static, load control), lateral/longitudinal/torsional stiffness (secant over the tangential travel at the nominal load, mu = 3), footprint (node extents at the nominal load). From the design: geometry, rim, tread, operating. Assumed (not computed): rolling_circumference = 2 pi (R_free - d_nom / 3); belt profile flat; belt_fraction 0.7; friction tables (mu 1.0 as the FE vertical cases); rolling curves = the static flat curve x 1.00 at 10 km/h and x 1.05 at 100 km/h."
+  notes: "Computed by the FTire/calc cycle from the FE tire (FETire) of the design: mesh 72 x 25, 11880 DOF, at 2.6 bar and 2.1 bar. Computed: mass.total (FE mesh), modal (FETire/modal, named modes, modal strain energy damping), static flat, cleat_transversal, cleat_longitudinal, camber_flat, camber_cleat (FETire/static, load control), lateral/longitudinal/torsional stiffness (secant over the tangential travel at the nominal load, mu = 3), footprint (node extents at the nominal load). From the design: geometry, rim, tread, operating. Assumed (not computed): rolling_circumference = 2 pi (R_free - d_nom / 3); belt profile flat; belt_fraction 0.7; friction tables (mu 1.0 as the FE vertical cases); rolling curves = the static flat curve x 1.00 at 10 km/h and x 1.05 at 100 km/h."
 ---
 # Preprocessed internal data, written by preprocessing: current while
 # basic_data_sha256 is the SHA-256 of the first document's bytes and the preprocessing
 # version matches. Values are SI; their meaning is documented by the model.
 preprocessed:
-  basic_data_sha256: "f4732584239a7f01aa43bebdfcf495c742a583335e3500effaff9d219d0d6450"
+  basic_data_sha256: "d752827b3d9c6034fa45ab790b466b2178feeabdf8f0040eaa1b26bbb7825f82"
   preprocessing_version: "1"
   hand_parameterized: false
   internal:
     belt_radius_m: 0.30569999999999997
     belt_width_m: 0.1739
-    belt_pressure_width_m: 0.132180837606593
-    belt_pressure_width_pressure_sensitivity: -0.7763876938755733
-    belt_mass_kg: 6.688309049726468
+    belt_pressure_width_m: 0.10540405462115991
+    belt_pressure_width_pressure_sensitivity: -0.6801593371166094
+    belt_mass_kg: 6.685321713871696
     belt_reference_pressure_pa: 260000.0
-    belt_radial_stiffness_n_m2: 129805.19615393272
-    belt_radial_stiffness_quadratic_n_m3: 21620532.109912407
+    belt_radial_stiffness_n_m2: 144613.2037777661
+    belt_radial_stiffness_quadratic_n_m3: 19060900.864207607
     belt_radial_stiffness_cubic_n_m4: 0.0
-    belt_radial_damping_n_s_m2: 108.4174997365147
-    belt_radial_maxwell_stiffness_n_m2: 6490.259807696636
-    belt_radial_maxwell_damping_n_s_m2: 12.980519615393272
-    belt_radial_friction_stiffness_n_m2: 1143393.4137637515
-    belt_radial_friction_force_n_m: 1143.3934137637516
-    belt_radial_pressure_sensitivity: 5.161746566507641
-    belt_radial_damping_pressure_sensitivity: -0.047477033412510576
-    belt_radial_friction_stiffness_pressure_sensitivity: 0.01776128203628016
-    belt_radial_stiffness_quadratic_pressure_sensitivity: 0.04506244154823831
-    belt_radial_friction_force_pressure_sensitivity: 0.017761282036280735
-    belt_tangential_stiffness_n_m2: 362705.3804018624
+    belt_radial_damping_n_s_m2: 89.8135584440846
+    belt_radial_maxwell_stiffness_n_m2: 7230.660188888305
+    belt_radial_maxwell_damping_n_s_m2: 14.46132037777661
+    belt_radial_friction_stiffness_n_m2: 1054520.8428712466
+    belt_radial_friction_force_n_m: 1054.5208428712467
+    belt_radial_pressure_sensitivity: 4.539004929697899
+    belt_radial_damping_pressure_sensitivity: -0.04005885762238704
+    belt_radial_friction_stiffness_pressure_sensitivity: 0.03940609613581656
+    belt_radial_stiffness_quadratic_pressure_sensitivity: -0.07293827885467677
+    belt_radial_friction_force_pressure_sensitivity: 0.039406096135817144
+    belt_tangential_stiffness_n_m2: 355810.1656070261
     belt_tangential_stiffness_quadratic_n_m3: 0.0
     belt_tangential_stiffness_cubic_n_m4: 0.0
-    belt_tangential_damping_n_s_m2: 81.38835621940437
+    belt_tangential_damping_n_s_m2: 82.11718630396733
     belt_tangential_maxwell_stiffness_n_m2: 0.0
     belt_tangential_maxwell_damping_n_s_m2: 0.0
     belt_tangential_friction_stiffness_n_m2: 0.0
     belt_tangential_friction_force_n_m: 0.0
-    belt_tangential_pressure_sensitivity: 0.44528477457532556
-    belt_tangential_damping_pressure_sensitivity: -0.18010737013032535
-    belt_tangential_friction_stiffness_pressure_sensitivity: 0.44528477457532556
-    belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.44528477457532556
+    belt_tangential_pressure_sensitivity: 0.43656082145415775
+    belt_tangential_damping_pressure_sensitivity: -0.17513696728803377
+    belt_tangential_friction_stiffness_pressure_sensitivity: 0.43656082145415775
+    belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.43656082145415775
     belt_tangential_friction_force_pressure_sensitivity: 0.0
-    belt_lateral_stiffness_n_m2: 235729.71500097166
+    belt_lateral_stiffness_n_m2: 211877.52119650983
     belt_lateral_stiffness_quadratic_n_m3: 0.0
     belt_lateral_stiffness_cubic_n_m4: 0.0
-    belt_lateral_damping_n_s_m2: 41.21633383335565
+    belt_lateral_damping_n_s_m2: 34.6523422752397
     belt_lateral_maxwell_stiffness_n_m2: 0.0
     belt_lateral_maxwell_damping_n_s_m2: 0.0
     belt_lateral_friction_stiffness_n_m2: 0.0
     belt_lateral_friction_force_n_m: 0.0
-    belt_lateral_pressure_sensitivity: 0.6580614104295898
-    belt_lateral_damping_pressure_sensitivity: 0.24545448547154283
-    belt_lateral_friction_stiffness_pressure_sensitivity: 0.6580614104295898
-    belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.6580614104295898
+    belt_lateral_pressure_sensitivity: 0.6956643885866447
+    belt_lateral_damping_pressure_sensitivity: 0.2971737385241443
+    belt_lateral_friction_stiffness_pressure_sensitivity: 0.6956643885866447
+    belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.6956643885866447
     belt_lateral_friction_force_pressure_sensitivity: 0.0
     belt_torsion_to_rim_stiffness_n_rad: 0.0
-    belt_torsion_to_rim_damping_n_s_rad: 2.273484269376851
+    belt_torsion_to_rim_damping_n_s_rad: 1.7768445495270089
     belt_torsion_to_rim_pressure_sensitivity: 0.0
-    belt_torsion_to_rim_damping_pressure_sensitivity: -0.4570891308671182
-    belt_bending_to_rim_stiffness_n_rad: 993.8678937854856
+    belt_torsion_to_rim_damping_pressure_sensitivity: -0.5776760178110283
+    belt_bending_to_rim_stiffness_n_rad: 1581.1234293520477
     belt_bending_to_rim_damping_n_s_rad: 0.0
-    belt_bending_to_rim_pressure_sensitivity: 1.4234603992132955
+    belt_bending_to_rim_pressure_sensitivity: 0.10915419203036893
     belt_bending_to_rim_damping_pressure_sensitivity: 0.0
     belt_extension_stiffness_n: 3478000.0
     belt_extension_pressure_sensitivity: 0.0
-    belt_in_plane_bending_stiffness_n_m2: 152.68105399808542
-    belt_in_plane_bending_pressure_sensitivity: 1.1128865325281507
+    belt_in_plane_bending_stiffness_n_m2: 182.4007826017391
+    belt_in_plane_bending_pressure_sensitivity: 1.1795863305224592
     belt_out_of_plane_bending_stiffness_n_m2: 1246.5650770962964
     belt_out_of_plane_bending_pressure_sensitivity: -0.0
-    belt_torsion_stiffness_n_m2: 132.02205688708025
-    belt_torsion_pressure_sensitivity: -1.5361439758251476
+    belt_torsion_stiffness_n_m2: 112.88103351559806
+    belt_torsion_pressure_sensitivity: -1.5003592376994044
