@@ -235,6 +235,42 @@ TEST(Fit, AnItemWithoutEffectIsFlaggedNonIdentifiable) {
   EXPECT_TRUE(flagged) << s.Report();
 }
 
+// preprocess_floor (FitPlan): which missed preprocessings a fit takes. Converged: always.
+// Missed: only with a floor, internal data present, and every fitted target evaluated (a
+// failed static path leaves it non-finite) within the floor; validation figures do not count.
+// The key is bounded like the other tolerances (0 .. 0.1).
+TEST(FitPlan, APreprocessingFloorAcceptsOnlyMissesWithinIt) {
+  ftire::PreprocessSummary s;
+  s.termination = ftire::PreprocessTermination::kNoConvergence;
+  s.internal.push_back({});
+  const auto target = [](double err, bool fitted) {
+    ftire::PreprocessTarget t;
+    t.relative_error = err;
+    t.fitted = fitted;
+    return t;
+  };
+  s.targets = {target(0.004, true), target(-0.0138, true), target(0.2, false)};
+  EXPECT_FALSE(ftire::accepted_at_floor(s, 0.0));   // no floor: a miss is rejected
+  EXPECT_TRUE(ftire::accepted_at_floor(s, 0.02));   // |-1.38 %| within 2 %; validation ignored
+  EXPECT_FALSE(ftire::accepted_at_floor(s, 0.01));  // not within 1 %
+  s.targets[0].relative_error = std::nan("");
+  EXPECT_FALSE(ftire::accepted_at_floor(s, 0.05));  // a target not computed
+  s.targets[0].relative_error = 0.004;
+  s.internal.clear();
+  EXPECT_FALSE(ftire::accepted_at_floor(s, 0.05));  // no internal data
+  s.termination = ftire::PreprocessTermination::kConverged;
+  EXPECT_TRUE(ftire::accepted_at_floor(s, 0.0));
+  expect_plan_error("fit_plan: 1\npreprocess_floor: 0.5\nstages:\n  - parameters:\n      - {key: '" + kRot +
+                        "', bounds: [30 Hz, 50 Hz]}\n",
+                    "preprocess_floor", 2);
+  const fs::path d = fresh_dir("fit_floor_plan");
+  const ftire::TireDataFile base = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  const std::string p = write(d, "plan.yaml",
+                              "fit_plan: 1\npreprocess_floor: 0.03\nstages:\n  - parameters:\n      - {key: '" + kRot +
+                                  "', bounds: [30 Hz, 50 Hz]}\n");
+  EXPECT_DOUBLE_EQ(ftire::load_fit_plan(p, base.basic).preprocess_floor, 0.03);
+}
+
 // An upper bound below the truth: the item ends at the bound and is flagged.
 TEST(Fit, AnItemPushedAgainstItsBoundIsFlagged) {
   const fs::path d = fresh_dir("fit_bound");

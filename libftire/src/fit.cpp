@@ -194,6 +194,23 @@ struct Evaluation {
   std::shared_ptr<const Prepared> prepared;
 };
 
+}  // namespace
+
+bool accepted_at_floor(const PreprocessSummary& s, double floor) {
+  if (s.ok()) return true;
+  if (!(floor > 0.0) || s.internal.empty()) return false;
+  int fitted = 0;
+  for (const PreprocessTarget& t : s.targets) {
+    if (!t.fitted) continue;
+    ++fitted;
+    // a failed static path leaves its targets non-finite
+    if (!std::isfinite(t.relative_error) || std::abs(t.relative_error) > floor) return false;
+  }
+  return fitted > 0;
+}
+
+namespace {
+
 // Preprocesses and simulates candidates; owns the preprocessing cache and the statistics.
 class Evaluator {
  public:
@@ -318,9 +335,13 @@ class Evaluator {
       po.warm_jacobians = warm->jacobians;
     }
     const PreprocessSummary s = preprocess_tire_data(f, "<fit candidate>", po);
-    if (!s.ok()) {
+    if (!s.ok() && !within_floor(s)) {
       failure = "preprocessing did not converge: " + s.message;
       return nullptr;
+    }
+    if (!s.ok()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++stats_.floor_accepted;
     }
     auto p = std::make_shared<Prepared>();
     p->internal = preprocessed_data_for(f, s);
@@ -331,6 +352,8 @@ class Evaluator {
     cache_[hash] = p;
     return p;
   }
+
+  bool within_floor(const PreprocessSummary& s) const { return accepted_at_floor(s, plan_.preprocess_floor); }
 
   const FitPlan& plan_;
   const std::vector<CleatMeasurement>& meas_;
@@ -937,7 +960,9 @@ std::string FitSummary::Report() const {
      << fmt(cost_final) << " in " << evaluations << " evaluations, " << fmt(wall_time_s, 4) << " s wall ("
      << fmt(evaluations ? wall_time_s / evaluations : 0.0, 3) << " s per evaluation; thread time "
      << fmt(preprocess_time_s, 4) << " s preprocessing, " << fmt(simulation_time_s, 4) << " s simulation; "
-     << cache_hits << " preprocessing cache hits, " << rejected << " rejected)\n";
+     << cache_hits << " preprocessing cache hits, " << rejected << " rejected"
+     << (floor_accepted > 0 ? ", " + std::to_string(floor_accepted) + " accepted at the preprocessing floor" : std::string())
+     << ")\n";
   if (!message.empty()) os << "  " << message << "\n";
   os << "\nStages\n";
   for (const FitStageSummary& s : stages) {
@@ -985,6 +1010,7 @@ Json FitSummary::ToJson() const {
   j.set("cost_final", cost_final);
   j.set("evaluations", evaluations);
   j.set("rejected", rejected);
+  j.set("floor_accepted", floor_accepted);
   j.set("cache_hits", cache_hits);
   j.set("wall_time_s", wall_time_s);
   j.set("time_per_evaluation_s", evaluations ? wall_time_s / evaluations : 0.0);

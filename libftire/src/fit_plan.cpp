@@ -191,6 +191,8 @@ FitPlan load_fit_plan(const std::string& path, const TireData& base) {
       root.quantity_or("preprocess_tolerance", Dimension::kDimensionless, plan.preprocess_tolerance, {1e-9, 1e-2});
   plan.preprocess_warm_tolerance = root.quantity_or("preprocess_warm_tolerance", Dimension::kDimensionless,
                                                     plan.preprocess_warm_tolerance, {0.0, 1e-2});
+  plan.preprocess_floor =
+      root.quantity_or("preprocess_floor", Dimension::kDimensionless, plan.preprocess_floor, {0.0, 0.1});
   if (auto v = root.optional("seed")) plan.seed = static_cast<unsigned long>(v->number({0.0, 4294967295.0}));
   if (auto v = root.optional("channels")) plan.channels = parse_channels(*v);
   if (auto v = root.optional("window")) plan.window = parse_window(*v);

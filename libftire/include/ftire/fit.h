@@ -105,12 +105,22 @@ struct FitPlan {
   /// [-] a candidate whose static targets are met within this by the nearest earlier solution's
   /// static values keeps them (PreprocessOptions::warm_tolerance)
   double preprocess_warm_tolerance = 1e-2;
+  /// [-] 0 (default): a candidate whose preprocessing misses its tolerance is rejected. > 0: it
+  /// is accepted, with the least-squares internal data the solve ended at, when every fitted
+  /// target is within this relative error (a static floor the fit's discretization cannot get
+  /// below, e.g. 100 segments against data made at 150); counted in FitSummary::floor_accepted
+  double preprocess_floor = 0.0;
   std::vector<FitChannel> channels = {{Load::kFx, 1.0}, {Load::kFz, 1.0}};
   FitWindow window;
   std::vector<FitTestSettings> tests;
   std::vector<FitStage> stages;
   unsigned long seed = 1;  ///< of the multi-start points
 };
+
+/// Whether a fit takes a candidate's preprocessing: converged, or (floor > 0) missed with its
+/// internal data present and every fitted target evaluated and within `floor` relative error
+/// (FitPlan::preprocess_floor).
+bool accepted_at_floor(const PreprocessSummary& s, double floor);
 
 /// Loads a fit plan (schema docs/ftire-fit.md) against the basic data it will change: every key
 /// must name an item of `base` (InputError naming the plan, line and key, with the keys that
@@ -180,6 +190,8 @@ struct FitSummary {
   int rejected = 0;     ///< candidates that failed (preprocessing, divergence, NaN)
   std::vector<std::string> rejections;  ///< what failed, the first few
   int cache_hits = 0;   ///< preprocessing results reused by hash
+  /// candidates whose preprocessing missed its tolerance but stayed within preprocess_floor
+  int floor_accepted = 0;
   double wall_time_s = 0.0;
   double preprocess_time_s = 0.0;  ///< [s] summed over evaluations (thread time)
   double simulation_time_s = 0.0;  ///< [s] summed over evaluations (thread time)
