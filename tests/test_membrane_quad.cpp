@@ -51,6 +51,8 @@ Matrix3d voigt(double a11, double a22, double a12, double a66, double a16 = 0, d
 
 Matrix3d rubber_a() { return voigt(1.0e4 / 0.75, 1.0e4 / 0.75, 0.5e4 / 0.75, 1.0e4 / 3.0); }
 Matrix3d carcass_a() { return voigt(1.2e4, 3.0e6, 6.0e3, 3.0e3); }
+// a smeared bead core (the default design's bead region): hoop 1300 x shear
+Matrix3d bead_core_a() { return voigt(2.2e8, 3.9e6, 3.0e5, 1.7e5); }
 // a cord laminate turned by 30 deg: A16, A26 != 0
 Matrix3d cord_a_rotated() {
   return fetire::rotated_stiffness(voigt(2.0e7, 3.0e4, 1.5e4, 5.0e3), 30.0 * kPi / 180.0);
@@ -371,7 +373,7 @@ Quad ring_motion(const Quad& x_ref, const std::array<double, 2>& dr, const std::
 // Tolerances: round-off for the linear map (1e-13); the second-order terms of a rotation or
 // translation of 1e-5 against its first-order strain (ratio 1e-5 expected, 1e-4 allowed).
 TEST(MembraneQuadPatch, SectorQuadReproducesThePolarStatesExactly) {
-  const Matrix3d bead = voigt(2.2e8, 3.9e6, 3.0e5, 1.7e5);
+  const Matrix3d bead = bead_core_a();
   for (const Quad& x_ref : {sector(0.3, 0.32, kPi / 72), sector(0.2, 0.3, 7.0 * kPi / 180)})
     for (const Matrix3d& a : {carcass_a(), bead, rubber_a()}) {
       const Vector2d c = 0.25 * (x_ref.segment<2>(0) + x_ref.segment<2>(3) + x_ref.segment<2>(6) + x_ref.segment<2>(9));
@@ -670,7 +672,7 @@ TEST(MembraneQuadAnnulus, TorsionOfARubberAnnulus) {
 // 144 x 16 (measured with it, 2026-12-18; now -0.51 / -0.13 / -0.03 %, the radial-cord
 // annulus's figures). Asserted: within 1 % at 72 x 8 and second order.
 TEST(MembraneQuadAnnulus, TorsionOfAHoopStiffAnnulusDoesNotLock) {
-  const Matrix3d bead = voigt(2.2e8, 3.9e6, 3.0e5, 1.7e5);
+  const Matrix3d bead = bead_core_a();
   const AnnulusResult coarse = annulus_torsion(36, 4, bead, Membrane::kQuad);
   const AnnulusResult mid = annulus_torsion(72, 8, bead, Membrane::kQuad);
   const AnnulusResult fine = annulus_torsion(144, 16, bead, Membrane::kQuad);

@@ -106,17 +106,17 @@ std::vector<double> meridional_rows(const TireDesign& design, int n_mer) {
   // segment next to it turns about it as a link with no cross of its own region inside: on
   // the default 205/55 R16 at 25 rows that one segment put out_of_plane_translation 2.3 %
   // above its converged value (docs/fetire-model.md, "Meridional discretization").
-  for (bool with_tread_edge : {true, false})
+  const int central_min = n_seg % 2 == 1 ? 1 : 2;
+  for (bool with_tread_edge : {true, false}) {
+    const std::vector<double> b = meridional_breakpoints(design, with_tread_edge);
+    const int m = static_cast<int>(b.size());
+    std::vector<double> length(static_cast<std::size_t>(m) + 1);
+    for (int k = 0; k < m; ++k) length[k] = b[k] - (k == 0 ? 0.0 : b[k - 1]);
+    length[m] = 2.0 * (len - (m == 0 ? 0.0 : b[m - 1]));
     for (int first_min : {2, 1}) {
-      const std::vector<double> b = meridional_breakpoints(design, with_tread_edge);
-      const int m = static_cast<int>(b.size());
       if (m == 0 && first_min == 2) continue;
-      const int central_min = n_seg % 2 == 1 ? 1 : 2;
       const int fixed = 2 * (m + first_min - 1) + central_min;  // the minimum counts
       if (n_seg < fixed) continue;  // too few rows for the minimum per interval
-      std::vector<double> length(static_cast<std::size_t>(m) + 1);
-      for (int k = 0; k < m; ++k) length[k] = b[k] - (k == 0 ? 0.0 : b[k - 1]);
-      length[m] = 2.0 * (len - (m == 0 ? 0.0 : b[m - 1]));
       std::vector<int> count(static_cast<std::size_t>(m) + 1, 1);
       count[m] = central_min;
       if (m > 0) count[0] = first_min;
@@ -146,6 +146,7 @@ std::vector<double> meridional_rows(const TireDesign& design, int n_mer) {
       for (int jj = (n_mer + 1) / 2; jj < n_mer; ++jj) sigma[jj] = 2.0 * len - sigma[n_mer - 1 - jj];
       return sigma;
     }
+  }
   // fallback for very coarse meshes: uniform rows, regions then by segment midpoint
   for (int j = 0; j < n_mer; ++j) sigma[j] = 2.0 * len * j / n_seg;
   return sigma;

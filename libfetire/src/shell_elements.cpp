@@ -420,6 +420,11 @@ MembraneQuad::MembraneQuad(const Positions& x_ref, const Eigen::Vector3d& axis1_
   const Vector3d m1c = m2c.cross(n0);
   const double cpsi = a1.dot(m1c), spsi = a1.dot(m2c);
   const double rpsi = std::hypot(cpsi, spsi);
+  // the centre's chord / meridional-line angle and material axes (the polar reading below)
+  const Vector3d u1c = u1.normalized();
+  const double cos_0 = u1c.dot(m2c), sin_0 = std::sqrt(std::max(0.0, 1.0 - cos_0 * cos_0));
+  const Vector3d e1c = (cpsi * m1c + spsi * m2c) / rpsi;
+  const Vector3d e2c = n0.cross(e1c);
 
   area_ = 0.0;
   for (int ip = 0; ip < kGaussPoints; ++ip) {
@@ -455,22 +460,19 @@ MembraneQuad::MembraneQuad(const Positions& x_ref, const Eigen::Vector3d& axis1_
     // and the strains are then transformed exactly as at the centre, with the point's lengths.
     const double lv = vv.norm(), lt = tt.norm();
     const double cos_p = vv.dot(tt) / (lv * lt), sin_p = std::sqrt(std::max(0.0, 1.0 - cos_p * cos_p));
-    const double cos_0 = u1.dot(u2) / (u1.norm() * u2.norm()), sin_0 = std::sqrt(std::max(0.0, 1.0 - cos_0 * cos_0));
     const double b = sin_0 / sin_p, a = cos_0 - b * cos_p;
     Matrix3d polar = Matrix3d::Identity();
     polar.row(2) << a * lt / lv, a * lv / lt, b;
     // covariant basis of the centre's directions with the point's lengths, its contravariant
     // basis, and the material axes at psi from the centre's m1
-    const Vector3d gx = lv * u1.normalized(), ge = lt * m2c;
+    const Vector3d gx = lv * u1c, ge = lt * m2c;
     Matrix2d gm;
     gm << gx.dot(gx), gx.dot(ge), gx.dot(ge), ge.dot(ge);
     const Matrix2d gi = gm.inverse();
     const Vector3d gup_xi = gi(0, 0) * gx + gi(0, 1) * ge;
     const Vector3d gup_eta = gi(1, 0) * gx + gi(1, 1) * ge;
-    const Vector3d e1 = (cpsi * m1c + spsi * m2c) / rpsi;
-    const Vector3d e2 = n0.cross(e1);
-    const double c11 = e1.dot(gup_xi), c12 = e1.dot(gup_eta);
-    const double c21 = e2.dot(gup_xi), c22 = e2.dot(gup_eta);
+    const double c11 = e1c.dot(gup_xi), c12 = e1c.dot(gup_eta);
+    const double c21 = e2c.dot(gup_xi), c22 = e2c.dot(gup_eta);
     Matrix3d t;
     t << c11 * c11, c12 * c12, c11 * c12,  //
         c21 * c21, c22 * c22, c21 * c22,   //

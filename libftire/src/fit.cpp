@@ -335,7 +335,7 @@ class Evaluator {
       po.warm_jacobians = warm->jacobians;
     }
     const PreprocessSummary s = preprocess_tire_data(f, "<fit candidate>", po);
-    if (!s.ok() && !within_floor(s)) {
+    if (!accepted_at_floor(s, plan_.preprocess_floor)) {
       failure = "preprocessing did not converge: " + s.message;
       return nullptr;
     }
@@ -352,8 +352,6 @@ class Evaluator {
     cache_[hash] = p;
     return p;
   }
-
-  bool within_floor(const PreprocessSummary& s) const { return accepted_at_floor(s, plan_.preprocess_floor); }
 
   const FitPlan& plan_;
   const std::vector<CleatMeasurement>& meas_;
