@@ -7,7 +7,6 @@
 #include <iostream>
 #include <map>
 
-#include <glog/logging.h>
 
 #include "app.h"
 #include "ftire/atomic_file.h"
@@ -132,9 +131,6 @@ int run_fit_command(const ftire::app::CommonOptions& common, const FitCli& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Ceres logs through glog to stderr ("Terminating: Residual and Jacobian evaluation failed"
-  // when a stage's start point is rejected); the fit reports every stage's termination itself
-  FLAGS_minloglevel = google::GLOG_FATAL;
   CLI::App app{
       "ftire-fit: FTire/fit. Least-squares identification of FTire basic data (the items a fit plan names:\n"
       "modal frequencies and damping ratios, static force-deflection tables as factors, tread and friction\n"

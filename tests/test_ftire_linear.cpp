@@ -90,6 +90,13 @@ TEST(FTireTransfer, HubZToFzMatchesASmallAmplitudeTimeDomainRunBelow150Hz) {
     // the criterion: within 5 % of the peak magnitude below 150 Hz
     EXPECT_LE(std::abs(h_time - h_lin), 0.05 * peak)
         << fhz << " Hz: linear " << h_lin << ", time domain " << h_time << ", peak " << peak;
+    // and each within 2 % of the time-domain value: what is left is the 0.1 mm amplitude's
+    // nonlinearity (the progressive radial spring, the footprint's growth) and Newmark's period
+    // error (w h)^2 / 12 = 3e-4 at 100 Hz; measured 0.7 % at 20 Hz, 0.02 % at 60 Hz, 0.3 % at
+    // 100 Hz. (A linearization that let round-off decide whether the friction elements left at
+    // their limit by the static solve stick or slip was 10-17 % off at 60 and 100 Hz.)
+    EXPECT_LE(std::abs(h_time - h_lin), 0.02 * std::abs(h_time))
+        << fhz << " Hz: linear " << h_lin << ", time domain " << h_time;
   }
 }
 

@@ -5,6 +5,8 @@
 #include <ctime>
 #include <iostream>
 
+#include <glog/logging.h>
+
 #include "ftire/atomic_file.h"
 #include "ftire/version.h"
 
@@ -94,6 +96,10 @@ void write_json(const std::string& path, const Json& json, const std::vector<std
 
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   const std::string name = app.get_name();
+  // Ceres logs through glog to stderr ("Terminating: Residual and Jacobian evaluation failed"
+  // when a preprocessing or fit step is rejected); every caller reports the solver's
+  // termination itself, in words, so glog stays silent below FATAL
+  FLAGS_minloglevel = google::GLOG_FATAL;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

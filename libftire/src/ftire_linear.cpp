@@ -44,12 +44,20 @@ Eigen::MatrixXd central_differences(Eigen::VectorXd x, double h,
 FTireLinearization linearize_ftire(const FTireModel& model, const Road& road, const RimPose& pose,
                                    const FTireState& state, double pressure, double contact_step) {
   if (!(contact_step > 0.0)) throw InputError("linearize_ftire: contact_step must be > 0");
-  const BeltModel& belt = model.belt();
+  // The dry-friction elements linearized as stuck: a static solution leaves every element that
+  // slipped on the way exactly at its limit, |k_f (x - z)| = F_f, where the slip test is
+  // decided by round-off; a small oscillation about that state unloads it elastically (stuck).
+  // So the linearization takes a belt whose friction limits cannot be reached (the forces at
+  // the state are the same: the element's spring force k_f (x - z) is what it carried).
+  BeltParameters stuck_parameters = model.belt().parameters();
+  for (auto member : {&BeltParameters::radial, &BeltParameters::tangential, &BeltParameters::lateral})
+    if ((stuck_parameters.*member).friction_stiffness > 0.0) (stuck_parameters.*member).friction_force = 1e30;
+  const BeltModel belt(stuck_parameters);
   BeltConditions c;
   c.pressure = pressure;
   FTireLinearization lin;
   BeltForces f;
-  // Maxwell elements relaxed (time step +infinity), the friction elements from their state
+  // Maxwell elements relaxed (time step +infinity), the friction elements stuck at their state
   evaluate_belt(belt, c, state.belt, state.belt.position, state.belt.velocity, INFINITY, true, f);
   ContactOptions co;
   co.with_jacobians = true;

@@ -768,7 +768,7 @@ Setup make_setup(const TireDataFile& file, const std::string& label,
                             "membrane stiffness A11)");
   // Maxwell element, not yet fitted to rolling data (preprocessing version 1): +5 % radial
   // stiffness for loading faster than 2 ms. Stored as a share and a relaxation time.
-  fixed.friction_slip = 0.001;
+  fixed.friction_slip = std::getenv("SLIP") ? std::atof(std::getenv("SLIP")) : 0.001;
   assumed.push_back("belt_radial_friction_force_n_m = k_f x 1 mm (the friction elements "
                             "slip beyond 1 mm; no unloading curve in the data fixes it)");
   fixed.maxwell_share = 0.05;
@@ -1371,6 +1371,10 @@ PressureSolution solve_pressure(const Fixed& fixed, PressureProblem& pp, std::si
       msg << "at " << num(pp.pressure * 1e-5) << " bar the solver ended at |r| = " << num(final_norm, 3);
       if (!cs.message.empty()) msg << " with '" << cs.message << "'";
       if (!last_failure.empty()) msg << "; last failed evaluation: " << last_failure;
+      // where it ended: an unknown run off towards a bound points at data outside the model family
+      msg << "; the static unknowns there:";
+      for (int k = 0; k < m; ++k)
+        msg << (k ? ", " : " ") << unknown_name(su[k]) << " " << num(x[static_cast<std::size_t>(su[k])], 4);
       out.message = msg.str();
     }
   }

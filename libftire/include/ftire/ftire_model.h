@@ -154,7 +154,8 @@ Eigen::Matrix3d c_axis(const Eigen::Matrix3d& rim_rotation);
 
 struct FTireStaticOptions {
   int max_iterations = 60;  ///< Newton iterations per load step
-  /// converged when |r|_inf <= tolerance * (1 + |f_contact|_inf) [relative]
+  /// converged when |r|_inf <= tolerance * (1 N + p b_p R Delta + |f_contact|_inf + |f_belt|_inf)
+  /// [relative]; p b_p R Delta is one node's pressure load, the scale of the internal forces
   double tolerance = 1e-8;
   std::string Validate() const;
 };
