@@ -768,7 +768,7 @@ Setup make_setup(const TireDataFile& file, const std::string& label,
                             "membrane stiffness A11)");
   // Maxwell element, not yet fitted to rolling data (preprocessing version 1): +5 % radial
   // stiffness for loading faster than 2 ms. Stored as a share and a relaxation time.
-  fixed.friction_slip = std::getenv("SLIP") ? std::atof(std::getenv("SLIP")) : 0.001;
+  fixed.friction_slip = 0.001;
   assumed.push_back("belt_radial_friction_force_n_m = k_f x 1 mm (the friction elements "
                             "slip beyond 1 mm; no unloading curve in the data fixes it)");
   fixed.maxwell_share = 0.05;
