@@ -56,6 +56,14 @@ void mesh_sizes(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond);
 }
 
+// the same three DOF counts by circumferential refinement alone (the cross-section's 25 rows
+// kept): a tire mesh is refined around to resolve the contact patch and higher wave numbers
+void circumferential_sizes(benchmark::internal::Benchmark* b) {
+  b->Args({36, 25})->Args({72, 25})->Args({120, 25});
+  b->ArgNames({"n_circ", "n_mer"});
+  b->Unit(benchmark::kMillisecond);
+}
+
 // inflation from the reference to the design pressure (Newton with pressure increments)
 void BM_Inflate(benchmark::State& st) {
   Fixture& f = fixture(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
@@ -71,7 +79,7 @@ void BM_Inflate(benchmark::State& st) {
   st.counters["newton_iterations"] = s.newton_iterations;
   st.counters["factorizations"] = s.factorizations;
 }
-BENCHMARK(BM_Inflate)->Apply(mesh_sizes);
+BENCHMARK(BM_Inflate)->Apply(mesh_sizes)->Apply(circumferential_sizes);
 
 // the first 30 eigenpairs at the inflated state: tangent, factorization of K - sigma M,
 // Lanczos, classification and modal damping
@@ -88,7 +96,7 @@ void BM_Modal30(benchmark::State& st) {
   st.counters["DOF"] = f.model->dof();
   st.counters["f1_hz"] = r.modes.empty() ? 0.0 : r.modes.front().frequency_hz;
 }
-BENCHMARK(BM_Modal30)->Apply(mesh_sizes);
+BENCHMARK(BM_Modal30)->Apply(mesh_sizes)->Apply(circumferential_sizes);
 
 // one evaluation of internal force and tangent at the inflated state, as triplets made into a
 // sparse matrix
