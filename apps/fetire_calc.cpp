@@ -349,14 +349,14 @@ int run_modal(const ftire::app::CommonOptions& common, const DesignOptions& o, c
   ma.modes = mo.modes;
   if (std::string e = ma.Validate(); !e.empty()) throw ftire::InputError("modal options: " + e);
   ftire::app::log(common, "modal: " + std::to_string(mo.modes) +
-                              " lowest eigenpairs by shift-invert Lanczos (stress, pressure and adiabatic gas "
-                              "stiffness)");
+                              " lowest eigenpairs (stress, pressure and adiabatic gas stiffness), by wave "
+                              "numbers on a cyclically symmetric mesh, else by shift-invert Lanczos");
   const fetire::ModalAnalysisResult res = fetire::modal_analysis(model, state, ma);
   if (!res.converged())
     throw ftire::NumericalError("modal analysis of " + o.design + " at " + pressure_text(pressure) +
                                 " failed: " + res.message);
   ftire::app::log(common, "modal: " + std::to_string(res.modes.size()) + " distinct modes (pairs merged) in " +
-                              fixed(res.solve_time_s, 2) + " s");
+                              fixed(res.solve_time_s, 2) + " s (" + res.method + ")");
 
   // 3. table on stdout
   std::ostringstream out;
@@ -407,6 +407,7 @@ int run_modal(const ftire::app::CommonOptions& common, const DesignOptions& o, c
     infl.set("newton_iterations", inflation.newton_iterations);
     infl.set("volume_m3", inflation.volume_inflated_m3);
     j.set("inflation", infl);
+    j.set("method", res.method);
     j.set("solve_time_s", res.solve_time_s);
     ftire::app::write_json(o.json, j, p.inputs);
   }

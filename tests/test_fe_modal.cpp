@@ -330,3 +330,158 @@ TEST(FeModal, FreeDecayInTheTimeDomainReproducesTheModalDampingRatio) {
     EXPECT_GT(zeta, 0.005);  // a decay, not a numerical artefact
   }
 }
+
+// ----- the wave-number reduction (fetire/cyclic_modal.h) ------------------------------------
+
+namespace {
+
+struct BothMethods {
+  std::unique_ptr<FeModel> model;
+  InflatedState state;
+  fetire::ModalAnalysisResult lanczos, cyclic;
+};
+
+BothMethods both_methods(int n_circ, int n_mer, int modes) {
+  const TireDesign& d = design_205();
+  MeshSettings ms = d.mesh;
+  ms.n_circ = n_circ;
+  ms.n_mer = n_mer;
+  BothMethods b;
+  b.model = std::make_unique<FeModel>(d, fetire::build_mesh(d, ms));
+  b.state = inflated(*b.model, d.operating.pressure_pa);
+  fetire::ModalAnalysisOptions o;
+  o.modes = modes;
+  o.method = fetire::ModalMethod::kLanczos;
+  b.lanczos = fetire::modal_analysis(*b.model, b.state, o);
+  o.method = fetire::ModalMethod::kCyclic;
+  b.cyclic = fetire::modal_analysis(*b.model, b.state, o);
+  EXPECT_TRUE(b.lanczos.converged()) << b.lanczos.message;
+  EXPECT_TRUE(b.cyclic.converged()) << b.cyclic.message;
+  return b;
+}
+
+}  // namespace
+
+TEST(FeModalCyclic, WaveProblemsGiveTheFullProblemsModes) {
+  // The reduction is exact (block-circulant K and M, fetire/cyclic_modal.h), so the two methods
+  // must agree to the solvers' accuracy: Lanczos' Ritz values to 1e-10 (its tolerance) and the
+  // wave problems' to 1e-12, hence 1e-8 on frequencies; the damping ratios are quadratic forms
+  // of the shapes (pairs: of any basis of the pair's plane, the same value), 1e-7. Names,
+  // classes and pair multiplicities must be identical. Meshes: an odd ring (no n = N/2 wave) and
+  // an even one with the default 25 rows.
+  for (const auto& [n_circ, n_mer] : {std::pair{37, 13}, std::pair{48, 25}}) {
+    const BothMethods b = both_methods(n_circ, n_mer, 30);
+    EXPECT_EQ(b.lanczos.method, "Lanczos");
+    EXPECT_NE(b.cyclic.method.find("cyclic"), std::string::npos) << b.cyclic.method;
+    ASSERT_EQ(b.lanczos.modes.size(), b.cyclic.modes.size()) << n_circ << " x " << n_mer;
+    for (std::size_t i = 0; i < b.lanczos.modes.size(); ++i) {
+      const auto& l = b.lanczos.modes[i];
+      const auto& c = b.cyclic.modes[i];
+      EXPECT_NEAR(c.frequency_hz / l.frequency_hz, 1.0, 1e-8) << n_circ << " x " << n_mer << " mode " << i;
+      EXPECT_NEAR(c.damping_ratio / l.damping_ratio, 1.0, 1e-7) << n_circ << " x " << n_mer << " mode " << i;
+      EXPECT_EQ(c.name, l.name);
+      EXPECT_EQ(c.multiplicity, l.multiplicity);
+      EXPECT_EQ(c.shape_class.wave_number, l.shape_class.wave_number);
+      EXPECT_EQ(c.shape_class.in_plane, l.shape_class.in_plane);
+    }
+  }
+}
+
+TEST(FeModalCyclic, ExpandedShapesAreMassOrthonormalEigenvectorsOfTheFullProblem) {
+  // The shapes come back from one sector's complex vectors, turned into the global frame around
+  // the ring: they must solve the full problem, K phi + c (dV . phi) dV = w^2 M phi, with a
+  // residual at round-off of the reduction (1e-8 of |K phi|) and be M-orthonormal (1e-10),
+  // both halves of every pair (cosine and sine) included: the solver's own output, since
+  // TireMode keeps the first shape of a pair only.
+  const TireDesign& d = design_205();
+  MeshSettings ms = d.mesh;
+  ms.n_circ = 37;
+  ms.n_mer = 13;
+  const FeModel model(d, fetire::build_mesh(d, ms));
+  const InflatedState state = inflated(model, d.operating.pressure_pa);
+  const VectorXd x = model.positions(state.u);
+  fetire::SparseMatrix K;
+  ASSERT_TRUE(model.assemble_tangent(x, K));
+  VectorXd dv;
+  const double volume = model.add_cavity_hessian(x, -state.pressure_pa, K, &dv);
+  const fetire::RankOne gas{state.gas.stiffness_coefficient_pa_m3(volume, state.gas.reference_temperature_k,
+                                                                   fetire::GasProcess::kAdiabatic),
+                            dv};
+  const auto sectors = fetire::cyclic_sectors(model);
+  ASSERT_TRUE(sectors.has_value());
+  const fetire::ModalSolution sol = fetire::solve_cyclic_modes(K, model.lumped_mass(), gas, *sectors, 20);
+  ASSERT_TRUE(sol.converged()) << sol.message;
+  ASSERT_EQ(sol.shapes.cols(), 20);
+  const VectorXd& m = model.lumped_mass();
+  const Eigen::MatrixXd gram = sol.shapes.transpose() * m.asDiagonal() * sol.shapes;
+  EXPECT_LT((gram - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff(), 1e-10);
+  for (int k = 0; k < 20; ++k) {
+    const VectorXd phi = sol.shapes.col(k);
+    const VectorXd kphi = K.selfadjointView<Eigen::Lower>() * phi + gas.c * dv.dot(phi) * dv;
+    const VectorXd residual = kphi - sol.omega2[k] * m.cwiseProduct(phi);
+    EXPECT_LT(residual.norm(), 1e-8 * kphi.norm()) << "mode " << k << " at " << sol.frequency_hz[k] << " Hz";
+  }
+}
+
+TEST(FeModalCyclic, AGradedMeshIsNotCyclicAndFallsBackToLanczos) {
+  // Graded circumferential spacing breaks the rotation symmetry: the automatic choice must take
+  // Lanczos, and asking for the cyclic method must fail saying why.
+  const TireDesign& d = design_205();
+  MeshSettings ms = d.mesh;
+  ms.n_circ = 36;
+  ms.n_mer = 13;
+  ms.grading = fetire::CircumferentialGrading{2.0, 0.0, 0.5};
+  const FeModel model(d, fetire::build_mesh(d, ms));
+  std::string why;
+  EXPECT_FALSE(fetire::cyclic_sectors(model, &why).has_value());
+  EXPECT_NE(why.find("not uniform"), std::string::npos) << why;
+  const InflatedState state = inflated(model, d.operating.pressure_pa);
+  fetire::ModalAnalysisOptions o;
+  o.modes = 10;
+  const auto automatic = fetire::modal_analysis(model, state, o);
+  EXPECT_TRUE(automatic.converged()) << automatic.message;
+  EXPECT_EQ(automatic.method, "Lanczos");
+  o.method = fetire::ModalMethod::kCyclic;
+  const auto forced = fetire::modal_analysis(model, state, o);
+  EXPECT_FALSE(forced.converged());
+  EXPECT_NE(forced.message.find("cyclically symmetric"), std::string::npos) << forced.message;
+}
+
+TEST(FeModalCyclic, InflationThroughOneSectorEqualsTheWholeModels) {
+  // The inflated state of a cyclic model is rotation invariant, so its Newton steps can be
+  // solved through one sector (InflationOptions::use_symmetry, WaveZeroReduction). Against the
+  // sparse Cholesky of the whole tangent: the same state to Newton's tolerance (displacements
+  // within 1e-10 m of 1.3-1.6 mm, measured 5e-13; volume within 1e-10 relative), on an odd and an
+  // even ring; a graded mesh is not cyclic and takes the whole matrix.
+  const TireDesign& d = design_205();
+  for (const auto& [n_circ, n_mer] : {std::pair{37, 13}, std::pair{48, 17}}) {
+    MeshSettings ms = d.mesh;
+    ms.n_circ = n_circ;
+    ms.n_mer = n_mer;
+    const FeModel model(d, fetire::build_mesh(d, ms));
+    fetire::InflationOptions o;
+    o.pressure_pa = d.operating.pressure_pa;
+    InflatedState whole, sector;
+    o.use_symmetry = false;
+    const auto a = fetire::inflate(model, o, whole);
+    o.use_symmetry = true;
+    const auto b = fetire::inflate(model, o, sector);
+    ASSERT_TRUE(a.converged()) << a.BriefReport();
+    ASSERT_TRUE(b.converged()) << b.BriefReport();
+    EXPECT_FALSE(a.by_symmetry);
+    EXPECT_TRUE(b.by_symmetry);
+    EXPECT_LT((whole.u - sector.u).lpNorm<Eigen::Infinity>(), 1e-10) << n_circ << " x " << n_mer;
+    EXPECT_NEAR(sector.volume_m3 / whole.volume_m3, 1.0, 1e-10);
+  }
+  MeshSettings graded = d.mesh;
+  graded.n_circ = 36;
+  graded.n_mer = 13;
+  graded.grading = fetire::CircumferentialGrading{2.0, 0.0, 0.5};
+  const FeModel model(d, fetire::build_mesh(d, graded));
+  fetire::InflationOptions o;
+  o.pressure_pa = d.operating.pressure_pa;
+  InflatedState s;
+  const auto r = fetire::inflate(model, o, s);
+  EXPECT_TRUE(r.converged()) << r.BriefReport();
+  EXPECT_FALSE(r.by_symmetry);
+}

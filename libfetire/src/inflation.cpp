@@ -1,5 +1,7 @@
 #include "fetire/inflation.h"
 
+#include "fetire/cyclic_modal.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,8 +27,9 @@ std::string InflationOptions::Validate() const {
 
 std::string InflationSummary::BriefReport() const {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "inflation: %s, %zu increments, %d Newton iterations, V %.6g -> %.6g m^3, %.3f s",
-                to_string(termination), steps.size(), newton_iterations, volume_uninflated_m3, volume_inflated_m3, time_s);
+  std::snprintf(buf, sizeof buf, "inflation: %s, %zu increments, %d Newton iterations%s, V %.6g -> %.6g m^3, %.3f s",
+                to_string(termination), steps.size(), newton_iterations, by_symmetry ? " (through one sector)" : "",
+                volume_uninflated_m3, volume_inflated_m3, time_s);
   return std::string(buf) + (message.empty() ? "" : " (" + message + ")");
 }
 
@@ -66,6 +69,17 @@ InflationSummary inflate(const FeModel& model, const InflationOptions& options, 
   // one solver for all increments: the tangent pattern is fixed, so the symbolic analysis is
   // done once
   SymmetricSolver solver;
+  if (options.use_symmetry) {
+    if (std::optional<CyclicSectors> sectors = cyclic_sectors(model)) {
+      auto reduction = std::make_shared<const WaveZeroReduction>(std::move(*sectors));
+      // an invariant start (the reference, or an inflated state) stays invariant
+      const Eigen::VectorXd round_trip = reduction->expand(reduction->restrict(state.u));
+      if ((round_trip - state.u).lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + state.u.lpNorm<Eigen::Infinity>())) {
+        solver.set_wave_zero(std::move(reduction));
+        s.by_symmetry = true;
+      }
+    }
+  }
   const double dp_nominal = options.pressure_pa / options.pressure_steps;
   double p_done = 0.0;
   double dp = dp_nominal;

@@ -134,10 +134,25 @@ ModalAnalysisResult modal_analysis(const FeModel& model, const InflatedState& st
   const double volume = model.add_cavity_hessian(x, -state.pressure_pa, K, &dv);
   RankOne gas{state.gas.stiffness_coefficient_pa_m3(volume, state.gas.reference_temperature_k, options.gas_process), dv};
 
-  ModalOptions lanczos = options.lanczos;
-  lanczos.modes = options.modes;
-  ModalSolution sol = solve_modes(K, model.lumped_mass(), gas, lanczos);
-  if (!sol.converged()) return done(sol.termination, "modal solve: " + sol.message);
+  // the wave-number reduction where the mesh allows it (exactly the same eigenpairs, tested
+  // against Lanczos to 1e-9), else Lanczos on the full problem
+  std::string not_cyclic;
+  const std::optional<CyclicSectors> sectors =
+      options.method == ModalMethod::kLanczos ? std::nullopt : cyclic_sectors(model, &not_cyclic);
+  if (options.method == ModalMethod::kCyclic && !sectors)
+    return done(Termination::kFailure, "the cyclic modal method needs a cyclically symmetric mesh: " + not_cyclic);
+  ModalSolution sol;
+  if (sectors) {
+    sol = solve_cyclic_modes(K, model.lumped_mass(), gas, *sectors, options.modes);
+    res.method = "cyclic: " + std::to_string(sectors->sectors / 2 + 1) + " wave problems of " +
+                 std::to_string(sectors->sector_dof) + " DOF";
+  } else {
+    ModalOptions lanczos = options.lanczos;
+    lanczos.modes = options.modes;
+    sol = solve_modes(K, model.lumped_mass(), gas, lanczos);
+    res.method = "Lanczos";
+  }
+  if (!sol.converged()) return done(sol.termination, "modal solve (" + res.method + "): " + sol.message);
 
   // modal strain energy damping: zeta = (1/2) phi^T K_loss phi / phi^T K_T phi, where
   // phi^T K_T phi = omega^2 for mass-normalized shapes (K_T including the gas term); the

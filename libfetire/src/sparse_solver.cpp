@@ -1,5 +1,9 @@
 #include "fetire/sparse_solver.h"
 
+#include <Eigen/Cholesky>
+
+#include "fetire/cyclic_modal.h"
+
 #include <Eigen/CholmodSupport>
 
 namespace fetire {
@@ -16,6 +20,10 @@ struct SymmetricSolver::Impl {
   std::optional<RankOne> rank_one;
   Eigen::VectorXd z;
   double denominator = 1.0;
+  // the rotation-invariant reduction (set_wave_zero) and its dense factorization
+  std::shared_ptr<const WaveZeroReduction> wave_zero;
+  Eigen::LLT<Eigen::MatrixXd> wave_llt;
+  Eigen::LDLT<Eigen::MatrixXd> wave_ldlt;
 };
 
 SymmetricSolver::SymmetricSolver() : impl_(std::make_unique<Impl>()) {
@@ -28,10 +36,34 @@ SymmetricSolver::SymmetricSolver() : impl_(std::make_unique<Impl>()) {
 }
 SymmetricSolver::~SymmetricSolver() = default;
 
+void SymmetricSolver::set_wave_zero(std::shared_ptr<const WaveZeroReduction> reduction) {
+  impl_->wave_zero = std::move(reduction);
+  impl_->factorized = false;
+}
+
 bool SymmetricSolver::factorize(const SparseMatrix& K, const std::optional<RankOne>& rank_one) {
   Impl& d = *impl_;
   message_.clear();
   d.factorized = false;
+  if (d.wave_zero) {
+    // one sector's dense K_0 (rank-one term included): Cholesky, else LDL^T
+    const Eigen::MatrixXd k0 = d.wave_zero->reduce(K, rank_one);
+    d.rows = K.rows();
+    d.wave_llt.compute(k0);
+    if (d.wave_llt.info() == Eigen::Success) {
+      method_ = Method::kCholesky;
+    } else {
+      d.wave_ldlt.compute(k0);
+      if (d.wave_ldlt.info() != Eigen::Success || !(d.wave_ldlt.vectorD().cwiseAbs().minCoeff() > 0.0)) {
+        message_ = "the rotation-invariant tangent K_0 is singular";
+        return false;
+      }
+      method_ = Method::kLdlt;
+    }
+    d.rank_one.reset();
+    d.factorized = true;
+    return true;
+  }
   if (K.rows() != d.rows || K.nonZeros() != d.nonzeros) {
     d.rows = K.rows();
     d.nonzeros = K.nonZeros();
@@ -80,6 +112,11 @@ bool SymmetricSolver::has_factorization(Eigen::Index n) const { return impl_->fa
 
 Eigen::VectorXd SymmetricSolver::solve(const Eigen::VectorXd& b) const {
   const Impl& d = *impl_;
+  if (d.wave_zero) {
+    const Eigen::VectorXd b0 = d.wave_zero->restrict(b);
+    return d.wave_zero->expand(method_ == Method::kCholesky ? Eigen::VectorXd(d.wave_llt.solve(b0))
+                                                            : Eigen::VectorXd(d.wave_ldlt.solve(b0)));
+  }
   Eigen::VectorXd y = method_ == Method::kCholesky ? Eigen::VectorXd(d.llt.solve(b))
                                                    : Eigen::VectorXd(d.ldlt.solve(b));
   if (d.rank_one && d.rank_one->c != 0.0) y -= (d.rank_one->c * d.rank_one->u.dot(y) / d.denominator) * d.z;

@@ -23,6 +23,11 @@ struct InflationOptions {
   int max_cutbacks = 6;            ///< halvings of a failed increment before giving up
   double temperature_k = 293.15;   ///< gas temperature [K]
   double atmospheric_pressure_pa = 101325.0;  ///< [Pa]
+  /// Solve the Newton steps through one sector when the model is cyclically symmetric and the
+  /// start state rotation invariant (fetire/cyclic_modal.h, WaveZeroReduction): exact, since
+  /// the inflated state of such a model is invariant, and linear in the DOF. false: always the
+  /// sparse Cholesky of the whole tangent.
+  bool use_symmetry = true;
   /// Newton settings; an earlier factorization is reused as the CG preconditioner (the
   /// inflation tangent is positive definite on a fixed rim, and changes smoothly with pressure).
   NewtonOptions newton = [] {
@@ -46,6 +51,7 @@ struct InflationSummary {
   double volume_inflated_m3 = 0.0;
   int newton_iterations = 0;
   int factorizations = 0;
+  bool by_symmetry = false;  ///< the steps were solved through one sector (use_symmetry)
   double time_s = 0.0;
   bool converged() const { return termination == Termination::kConverged; }
   std::string BriefReport() const;

@@ -2,8 +2,10 @@
 // FETire/modal (DESIGN.md section 5): modes of the inflated, unloaded tire on a fixed rim.
 // The tangent at the inflated state carries the stress stiffness (geometric terms of every
 // element) and the pressure stiffness -p_g d2V/dx2, plus the gas term (kappa p_abs / V) dV dV^T
-// (adiabatic, kappa = 1.4, by default) applied by Sherman–Morrison. Lowest modes by
-// shift-invert Lanczos; each mode is classified and named; modal damping by the modal strain
+// (adiabatic, kappa = 1.4, by default) applied by Sherman–Morrison. Lowest modes by wave
+// numbers where the mesh is cyclically symmetric (fetire/cyclic_modal.h: exact, one sector per
+// wave number), else by shift-invert Lanczos on the whole model; each mode is classified and
+// named; modal damping by the modal strain
 // energy method  zeta_r = (1/2) phi^T (sum_e eta_e K_e) phi / phi^T K_T phi.
 //
 // Classification of a mode shape u (shell nodes, cylindrical components radial u_r,
@@ -28,13 +30,22 @@
 #include <vector>
 
 #include "fetire/cavity.h"
+#include "fetire/cyclic_modal.h"
 #include "fetire/fe_model.h"
 #include "fetire/inflation.h"
 #include "fetire/modal_solver.h"
 
 namespace fetire {
 
+/// How the eigenproblem is solved.
+enum class ModalMethod {
+  kAuto,     ///< kCyclic when the model is a rotated copy of one sector (cyclic_sectors), else kLanczos
+  kLanczos,  ///< shift-invert Lanczos on the full problem (sparse Cholesky of K - sigma M)
+  kCyclic    ///< one Hermitian problem per wave number (fetire/cyclic_modal.h); fails if not cyclic
+};
+
 struct ModalAnalysisOptions {
+  ModalMethod method = ModalMethod::kAuto;
   int modes = 30;                                ///< eigenpairs computed (pairs count twice)
   GasProcess gas_process = GasProcess::kAdiabatic;  ///< gas stiffness: kappa 1.4 (or 1)
   /// relative frequency difference below which two modes of the same class form a pair [-]
@@ -71,7 +82,8 @@ struct ModalAnalysisResult {
   double pressure_pa = 0.0;       ///< gauge [Pa]
   double kappa = 1.4;             ///< gas exponent used [-]
   std::vector<TireMode> modes;    ///< distinct modes, ascending
-  double solve_time_s = 0.0;      ///< tangent, factorization and Lanczos [s]
+  double solve_time_s = 0.0;      ///< tangent, factorization and Lanczos (or the wave problems) [s]
+  std::string method;             ///< "Lanczos" or "cyclic: N wave problems of s DOF" (what ran)
   bool converged() const { return termination == Termination::kConverged; }
 };
 

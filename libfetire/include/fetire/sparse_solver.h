@@ -42,6 +42,12 @@ class SymmetricSolver {
   /// True when a factorization of size n is held (solve() may be called for vectors of size n).
   bool has_factorization(Eigen::Index n) const;
 
+  /// Solve through the rotation-invariant reduction of a cyclic model from now on (nullptr:
+  /// the whole matrix again): factorize() forms the dense K_0 of one sector and solve() returns
+  /// the invariant solution for the invariant part of b (fetire/cyclic_modal.h). Exact for the
+  /// invariant problems of a cyclic model (its inflation); the caller guarantees invariance.
+  void set_wave_zero(std::shared_ptr<const class WaveZeroReduction> reduction);
+
   /// Which factorization the last factorize() used.
   Method method() const { return method_; }
   /// True when the last factorization found K positive definite (Cholesky succeeded).
