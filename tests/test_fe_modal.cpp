@@ -365,8 +365,9 @@ BothMethods both_methods(int n_circ, int n_mer, int modes) {
 TEST(FeModalCyclic, WaveProblemsGiveTheFullProblemsModes) {
   // The reduction is exact (block-circulant K and M, fetire/cyclic_modal.h), so the two methods
   // must agree to the solvers' accuracy: Lanczos' Ritz values to 1e-10 (its tolerance) and the
-  // wave problems' to 1e-12, hence 1e-8 on frequencies; the damping ratios are quadratic forms
-  // of the shapes (pairs: of any basis of the pair's plane, the same value), 1e-7. Names,
+  // wave problems' residuals to the same, hence 1e-8 on frequencies (measured 1e-11); the
+  // damping ratios are quadratic forms of the shapes (pairs: of any basis of the pair's plane,
+  // the same value), 1e-7. Names,
   // classes and pair multiplicities must be identical. Meshes: an odd ring (no n = N/2 wave) and
   // an even one with the default 25 rows.
   for (const auto& [n_circ, n_mer] : {std::pair{37, 13}, std::pair{48, 25}}) {

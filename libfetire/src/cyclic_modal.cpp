@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -109,10 +110,17 @@ struct WaveModes {
 // The lowest `wanted` eigenpairs of H_n (+ c g g^T) by shift-invert Lanczos with full
 // reorthogonalization (complex Hermitian; every wave's problem has distinct eigenvalues, and
 // the deterministic start vector has no zero component along them in practice). A Ritz pair
-// is taken when its residual |beta_m y_m| is below 1e-12 of its Ritz value (eigenvalues then
-// to about 1e-12 relative); the whole space (m = s) is the fallback.
+// is taken when its residual |beta_m y_m| is below 1e-10 of its Ritz value, the tolerance of
+// the whole-model Lanczos (the eigenvalue error is of the order of the residual squared over the
+// gap: measured within 1e-11 of Lanczos); the whole space (m = s) is the fallback.
+//
+// With a finite `cut` [rad^2/s^2] a wave may also stop early with none: once its top Ritz value
+// theta_1 (the lowest lambda) has settled (residual rho_1 <= 1e-3 theta_1) and even the bound
+// lambda >= sigma + 1 / (theta_1 + rho_1) lies above the cut, none of its eigenvalues is wanted
+// (Lanczos finds the extreme eigenvalue first; the high wave numbers of a fine ring stop here).
 bool wave_modes(const std::vector<WaveEntry>& entries, int s, int w, int wave, double delta, double gas,
-                const Eigen::VectorXd& g, int wanted, WaveModes& out, std::string& failure) {
+                const Eigen::VectorXd& g, int wanted, double cut, WaveModes& out, std::string& failure) {
+  out.operations = 0;
   // shift slightly below zero, as the Lanczos path's, so that H - sigma is positive definite
   const double sigma = -1.0;
   HermitianBand h(s, w);
@@ -151,7 +159,7 @@ bool wave_modes(const std::vector<WaveEntry>& entries, int s, int w, int wave, d
     const double b = x.norm();
     const int m = j + 1;
     const bool exhausted = m == s || !(b > 1e-14 * std::abs(alpha.front()));
-    if (m >= std::min(s, wanted) && (m % 5 == 0 || exhausted)) {
+    if (m >= std::min(s, wanted) && (m % 3 == 0 || exhausted)) {
       Eigen::MatrixXd t = Eigen::MatrixXd::Zero(m, m);
       for (int i = 0; i < m; ++i) {
         t(i, i) = alpha[static_cast<std::size_t>(i)];
@@ -159,9 +167,16 @@ bool wave_modes(const std::vector<WaveEntry>& entries, int s, int w, int wave, d
       }
       const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(t);
       // theta descending <-> lambda = sigma + 1 / theta ascending
+      const double theta1 = es.eigenvalues()[m - 1], rho1 = std::abs(b * es.eigenvectors()(m - 1, m - 1));
+      if (std::isfinite(cut) && rho1 <= 1e-3 * theta1 && sigma + 1.0 / (theta1 + rho1) > cut) {
+        out.lambda.clear();
+        out.vectors.resize(s, 0);
+        out.complete = true;
+        return true;
+      }
       int good = 0;
       for (int k = m - 1; k >= 0 && good < wanted; --k, ++good)
-        if (!(exhausted || std::abs(b * es.eigenvectors()(m - 1, k)) <= 1e-12 * std::abs(es.eigenvalues()[k]))) break;
+        if (!(exhausted || std::abs(b * es.eigenvectors()(m - 1, k)) <= 1e-10 * std::abs(es.eigenvalues()[k]))) break;
       if (good >= std::min(wanted, m) || exhausted) {
         const int take = std::min(good, wanted);
         out.complete = exhausted;
@@ -394,28 +409,34 @@ ModalSolution solve_cyclic_modes(const SparseMatrix& K, const Eigen::VectorXd& m
   const int waves = N / 2 + 1;
   const auto multiplicity = [&](int wave) { return wave == 0 || 2 * wave == N ? 1 : 2; };
   std::vector<WaveModes> found(static_cast<std::size_t>(waves));
-  std::vector<int> wanted(static_cast<std::size_t>(waves), std::min(s, 6));
+  std::vector<int> wanted(static_cast<std::size_t>(waves), std::min(s, 2));
   std::vector<bool> stale(static_cast<std::size_t>(waves), true);
+  // the `modes`-th lowest eigenvalue found so far, counting pairs twice (infinite while fewer
+  // are known): it only falls as more are found, so a wave found above it stays unwanted
+  const auto cut_off = [&]() {
+    std::vector<double> lambda;
+    for (int wave = 0; wave < waves; ++wave)
+      for (double l : found[static_cast<std::size_t>(wave)].lambda)
+        for (int q = 0; q < multiplicity(wave); ++q) lambda.push_back(l);
+    if (static_cast<int>(lambda.size()) < modes) return std::numeric_limits<double>::infinity();
+    std::nth_element(lambda.begin(), lambda.begin() + (modes - 1), lambda.end());
+    return lambda[static_cast<std::size_t>(modes - 1)];
+  };
   for (int round = 0;; ++round) {
     for (int wave = 0; wave < waves; ++wave) {
       if (!stale[static_cast<std::size_t>(wave)]) continue;
       std::string failure;
       if (!wave_modes(entries, s, w, wave, delta, wave == 0 ? gas : 0.0, g, wanted[static_cast<std::size_t>(wave)],
-                      found[static_cast<std::size_t>(wave)], failure))
+                      cut_off(), found[static_cast<std::size_t>(wave)], failure))
         return done(Termination::kFailure, "wave " + std::to_string(wave) + ": " + failure);
       stale[static_cast<std::size_t>(wave)] = false;
       sol.operations += found[static_cast<std::size_t>(wave)].operations;
     }
-    std::vector<double> lambda;
-    for (int wave = 0; wave < waves; ++wave)
-      for (double l : found[static_cast<std::size_t>(wave)].lambda)
-        for (int q = 0; q < multiplicity(wave); ++q) lambda.push_back(l);
-    std::sort(lambda.begin(), lambda.end());
-    const double cut = lambda[static_cast<std::size_t>(std::min<int>(modes, static_cast<int>(lambda.size())) - 1)];
+    const double cut = cut_off();
     bool more = false;
     for (int wave = 0; wave < waves; ++wave) {
       const WaveModes& f = found[static_cast<std::size_t>(wave)];
-      if (!f.complete && static_cast<int>(f.lambda.size()) < s && f.lambda.back() <= cut) {
+      if (!f.complete && static_cast<int>(f.lambda.size()) < s && !f.lambda.empty() && f.lambda.back() <= cut) {
         wanted[static_cast<std::size_t>(wave)] = std::min(s, 2 * wanted[static_cast<std::size_t>(wave)]);
         stale[static_cast<std::size_t>(wave)] = more = true;
       }

@@ -111,6 +111,27 @@ std::string mode_class_name(const ModeClass& c) {
   return "out_of_plane_bending_" + std::to_string(n);
 }
 
+namespace {
+// phi_k^T A phi_k for every column k of `shapes`, A given by its lower triangle: one pass over
+// A with the shapes row by row (a sparse-times-dense product per column would sweep A once per
+// shape: 30 sweeps of a 5 MB matrix on the default mesh)
+Eigen::VectorXd quadratic_forms(const SparseMatrix& lower, const Eigen::MatrixXd& shapes) {
+  const Eigen::Index m = shapes.cols();
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = shapes;
+  Eigen::VectorXd forms = Eigen::VectorXd::Zero(m);
+  for (int c = 0; c < lower.outerSize(); ++c) {
+    const double* pc = rows.data() + static_cast<std::ptrdiff_t>(c) * m;
+    for (SparseMatrix::InnerIterator it(lower, c); it; ++it) {
+      if (it.row() < c) continue;  // the lower triangle (a full matrix counts once)
+      const double v = it.row() == c ? it.value() : 2.0 * it.value();
+      const double* pr = rows.data() + static_cast<std::ptrdiff_t>(it.row()) * m;
+      for (Eigen::Index k = 0; k < m; ++k) forms[k] += v * pr[k] * pc[k];
+    }
+  }
+  return forms;
+}
+}  // namespace
+
 ModalAnalysisResult modal_analysis(const FeModel& model, const InflatedState& state, const ModalAnalysisOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   ModalAnalysisResult res;
@@ -159,8 +180,7 @@ ModalAnalysisResult modal_analysis(const FeModel& model, const InflatedState& st
   // products for all shapes at once
   SparseMatrix K_loss;
   model.loss_stiffness(x, K_loss);
-  const Eigen::MatrixXd k_phi = K.selfadjointView<Eigen::Lower>() * sol.shapes;
-  const Eigen::MatrixXd loss_phi = K_loss.selfadjointView<Eigen::Lower>() * sol.shapes;
+  const Eigen::VectorXd k_form = quadratic_forms(K, sol.shapes), loss_form = quadratic_forms(K_loss, sol.shapes);
   const Eigen::VectorXd u_phi = sol.shapes.transpose() * gas.u;
 
   std::set<std::string> used;
@@ -180,8 +200,8 @@ ModalAnalysisResult modal_analysis(const FeModel& model, const InflatedState& st
     TireMode mode;
     mode.index = static_cast<int>(res.modes.size()) + 1;
     mode.frequency_hz = f;
-    const double ktk = phi.dot(k_phi.col(k)) + gas.c * std::pow(u_phi[k], 2);
-    mode.damping_ratio = 0.5 * phi.dot(loss_phi.col(k)) / ktk;
+    const double ktk = k_form[k] + gas.c * std::pow(u_phi[k], 2);
+    mode.damping_ratio = 0.5 * loss_form[k] / ktk;
     mode.shape_class = cls;
     std::string name = mode_class_name(cls);
     if (!name.empty() && used.insert(name).second) mode.name = name;
