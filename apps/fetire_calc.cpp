@@ -251,6 +251,7 @@ struct ModalCliOptions {
   std::string pressure;  // gauge, SI number or unit string; empty: the design's nominal
   int modes = 30;
   std::string vtk_dir;
+  std::string method = "auto";  // auto | cyclic | lanczos
 };
 
 // the .vtu of one state: the inflated mesh with per-mode arrays (zero for the inflated state,
@@ -309,9 +310,11 @@ void write_vtk(const std::string& dir, const Problem& p, const fetire::InflatedS
 // Inflation under pressure control with its increments logged on stderr; a failure is a
 // numerical error "<what> to <pressure> failed: ...".
 fetire::InflationSummary inflate_logged(const ftire::app::CommonOptions& common, const fetire::FeModel& model,
-                                        double pressure, const std::string& what, fetire::InflatedState& state) {
+                                        double pressure, const std::string& what, fetire::InflatedState& state,
+                                        bool use_symmetry = true) {
   fetire::InflationOptions io;
   io.pressure_pa = pressure;
+  io.use_symmetry = use_symmetry;
   if (std::string e = io.Validate(); !e.empty()) throw ftire::InputError("inflation options: " + e);
   ftire::app::log(common, "inflating to " + pressure_text(pressure) + " in " + std::to_string(io.pressure_steps) +
                               " increments (Newton, pressure control)");
@@ -342,11 +345,17 @@ int run_modal(const ftire::app::CommonOptions& common, const DesignOptions& o, c
 
   // 1. inflate under pressure control
   fetire::InflatedState state;
-  const fetire::InflationSummary inflation = inflate_logged(common, model, pressure, "inflation of " + o.design, state);
+  const bool whole_model = mo.method == "lanczos";
+  if (std::string why; mo.method == "cyclic" && !fetire::cyclic_sectors(model, &why))
+    throw ftire::InputError("--method cyclic: the mesh of " + o.design + " is not cyclically symmetric: " + why);
+  const fetire::InflationSummary inflation =
+      inflate_logged(common, model, pressure, "inflation of " + o.design, state, !whole_model);
 
   // 2. modes of the inflated tire
   fetire::ModalAnalysisOptions ma;
   ma.modes = mo.modes;
+  ma.method = whole_model ? fetire::ModalMethod::kLanczos
+                          : mo.method == "cyclic" ? fetire::ModalMethod::kCyclic : fetire::ModalMethod::kAuto;
   if (std::string e = ma.Validate(); !e.empty()) throw ftire::InputError("modal options: " + e);
   ftire::app::log(common, "modal: " + std::to_string(mo.modes) +
                               " lowest eigenpairs (stress, pressure and adiabatic gas stiffness), by wave "
@@ -1004,7 +1013,9 @@ int main(int argc, char** argv) {
       "wave number n (Fourier power), named (in_plane_rotation, in_plane_translation,\n"
       "out_of_plane_translation, out_of_plane_rotation, in/out_of_plane_bending_n) and damped by the modal\n"
       "strain energy method. Degenerate pairs (n >= 1, sine and cosine shapes) are listed once with\n"
-      "multiplicity 2, so N eigenpairs give fewer table rows.\n"
+      "multiplicity 2, so N eigenpairs give fewer table rows. On a uniform circumferential mesh the\n"
+      "unloaded tire is cyclically symmetric and the eigenproblem splits exactly into one small problem\n"
+      "per circumferential wave number (--method).\n"
       "Sample run: fetire-calc modal designs/205_55R16/design.yaml --modes 30 --json modal.json");
   add_design_options(modal, design_opts);
   modal->add_option("--pressure", modal_opts.pressure,
@@ -1017,6 +1028,13 @@ int main(int argc, char** argv) {
   modal->add_option("--vtk", modal_opts.vtk_dir,
                     "Folder (created if missing) for ParaView files: inflated.vtu, mode_NN.vtu and the collection "
                     "modes.pvd");
+  modal->add_option("--method", modal_opts.method,
+                    "How the eigenproblem (and the inflation) is solved: 'cyclic' by circumferential wave numbers "
+                    "(one sector per wave; exact, needs a uniform circumferential mesh), 'lanczos' shift-invert "
+                    "Lanczos with a CHOLMOD solve on the whole model (inflation likewise), 'auto' cyclic where the "
+                    "mesh allows it, else Lanczos")
+      ->check(CLI::IsMember({"auto", "cyclic", "lanczos"}))
+      ->capture_default_str();
 
   StaticCliOptions static_opts;
   CLI::App* stat = app.add_subcommand(

@@ -60,6 +60,27 @@ expect_grep "$tmp/vtk/new/mode_01.vtu" 'Name="mode_shape"' "a mode file carries 
 stray=$(ls -A "$tmp/vtk/new" | grep -v '\.vtu$' | grep -v '^modes\.pvd$')
 if [ -z "$stray" ]; then passes=$((passes + 1)); else fails=$((fails + 1)); echo "FAIL: stray files: $stray"; fi
 
+# the two solution methods: the JSON says which ran, and the frequencies agree to the printed digits
+expect_grep "$tmp/modal.json" '"method": "cyclic: 25 wave problems' "a uniform mesh is solved by wave numbers"
+expect_rc 0 "modal --method lanczos" -- "$calc" modal "$design" "${coarse[@]}" --modes 12 --pressure "2.2 bar" \
+  --method lanczos --json "$tmp/modal_lanczos.json"
+expect_grep "$tmp/modal_lanczos.json" '"method": "Lanczos"' "--method lanczos solves the whole model"
+freqs() { grep -o '"frequency_hz": [0-9.e+-]*' "$1" | sed 's/.*: //' | xargs printf '%.6f\n'; }
+if [ "$(freqs "$tmp/modal.json")" = "$(freqs "$tmp/modal_lanczos.json")" ] && [ -n "$(freqs "$tmp/modal.json")" ]; then
+  passes=$((passes + 1)); else fails=$((fails + 1)); echo "FAIL: cyclic and Lanczos frequencies differ"; fi
+expect_rc 2 "--method unknown" -- "$calc" modal "$design" "${coarse[@]}" --method qr
+# a graded circumferential mesh is not cyclic: auto takes Lanczos, --method cyclic is bad input
+# (the copy in a designs/ folder beside templates/, where its template is looked up)
+mkdir -p "$tmp/designs/graded" && ln -s "$FTIRE_SOURCE_DIR/templates" "$tmp/templates"
+graded="$tmp/designs/graded/design.yaml"
+sed 's/^  tread_nodes_per_quad: 4.*/&\n  grading: {factor: 2}/' "$design" > "$graded"
+expect_rc 0 "modal on a graded mesh" -- "$calc" modal "$graded" "${coarse[@]}" --modes 6 --json "$tmp/graded.json"
+expect_grep "$tmp/graded.json" '"method": "Lanczos"' "a graded mesh is solved by Lanczos"
+expect_rc 1 "--method cyclic on a graded mesh" -- "$calc" modal "$graded" "${coarse[@]}" --method cyclic \
+  --json "$tmp/graded_cyclic.json"
+expect_grep "$tmp/err" "not cyclically symmetric" "--method cyclic says why it cannot"
+expect_none "$tmp/graded_cyclic.json" "--method cyclic on a graded mesh"
+
 # --quiet after the subcommand silences stderr
 expect_rc 0 "modal --quiet" -- "$calc" modal "$design" "${coarse[@]}" --modes 4 --quiet
 if [ -s "$tmp/err" ]; then fails=$((fails + 1)); echo "FAIL: --quiet printed on stderr"; else passes=$((passes + 1)); fi
