@@ -81,12 +81,13 @@ void BM_Inflate(benchmark::State& st) {
 }
 BENCHMARK(BM_Inflate)->Apply(mesh_sizes)->Apply(circumferential_sizes);
 
-// the first 30 eigenpairs at the inflated state: tangent, the wave-number reduction (these
-// meshes are cyclically symmetric), classification and modal damping
-void BM_Modal30(benchmark::State& st) {
+// the first 30 eigenpairs at the inflated state by `method`: tangent, eigensolution,
+// classification and modal damping
+void modal30(benchmark::State& st, fetire::ModalMethod method) {
   Fixture& f = fixture(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
   fetire::ModalAnalysisOptions opt;
   opt.modes = 30;
+  opt.method = method;
   fetire::ModalAnalysisResult r;
   for (auto _ : st) {
     r = fetire::modal_analysis(*f.model, f.inflated, opt);
@@ -96,24 +97,14 @@ void BM_Modal30(benchmark::State& st) {
   st.counters["DOF"] = f.model->dof();
   st.counters["f1_hz"] = r.modes.empty() ? 0.0 : r.modes.front().frequency_hz;
 }
+
+// the default choice: the wave-number reduction (these meshes are cyclically symmetric)
+void BM_Modal30(benchmark::State& st) { modal30(st, fetire::ModalMethod::kAuto); }
 BENCHMARK(BM_Modal30)->Apply(mesh_sizes)->Apply(circumferential_sizes);
 
-// the same by shift-invert Lanczos on the whole model (the path of a graded mesh, and the
-// method before the wave-number reduction)
-void BM_Modal30Lanczos(benchmark::State& st) {
-  Fixture& f = fixture(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
-  fetire::ModalAnalysisOptions opt;
-  opt.modes = 30;
-  opt.method = fetire::ModalMethod::kLanczos;
-  fetire::ModalAnalysisResult r;
-  for (auto _ : st) {
-    r = fetire::modal_analysis(*f.model, f.inflated, opt);
-    benchmark::DoNotOptimize(r.modes.data());
-  }
-  if (!r.converged()) st.SkipWithError(r.message.c_str());
-  st.counters["DOF"] = f.model->dof();
-  st.counters["f1_hz"] = r.modes.empty() ? 0.0 : r.modes.front().frequency_hz;
-}
+// shift-invert Lanczos on the whole model (the path of a graded mesh, and the method before
+// the wave-number reduction)
+void BM_Modal30Lanczos(benchmark::State& st) { modal30(st, fetire::ModalMethod::kLanczos); }
 BENCHMARK(BM_Modal30Lanczos)->Apply(mesh_sizes)->Apply(circumferential_sizes);
 
 // one evaluation of internal force and tangent at the inflated state, as triplets made into a

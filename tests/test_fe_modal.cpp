@@ -335,6 +335,17 @@ TEST(FeModal, FreeDecayInTheTimeDomainReproducesTheModalDampingRatio) {
 
 namespace {
 
+// The default design on an n_circ x n_mer mesh, optionally graded around (a factor 2 within
+// +-0.5 rad of the contact point).
+std::unique_ptr<FeModel> model_on(int n_circ, int n_mer, bool graded = false) {
+  const TireDesign& d = design_205();
+  MeshSettings ms = d.mesh;
+  ms.n_circ = n_circ;
+  ms.n_mer = n_mer;
+  if (graded) ms.grading = fetire::CircumferentialGrading{2.0, 0.0, 0.5};
+  return std::make_unique<FeModel>(d, fetire::build_mesh(d, ms));
+}
+
 struct BothMethods {
   std::unique_ptr<FeModel> model;
   InflatedState state;
@@ -342,13 +353,9 @@ struct BothMethods {
 };
 
 BothMethods both_methods(int n_circ, int n_mer, int modes) {
-  const TireDesign& d = design_205();
-  MeshSettings ms = d.mesh;
-  ms.n_circ = n_circ;
-  ms.n_mer = n_mer;
   BothMethods b;
-  b.model = std::make_unique<FeModel>(d, fetire::build_mesh(d, ms));
-  b.state = inflated(*b.model, d.operating.pressure_pa);
+  b.model = model_on(n_circ, n_mer);
+  b.state = inflated(*b.model, design_205().operating.pressure_pa);
   fetire::ModalAnalysisOptions o;
   o.modes = modes;
   o.method = fetire::ModalMethod::kLanczos;
@@ -394,12 +401,9 @@ TEST(FeModalCyclic, ExpandedShapesAreMassOrthonormalEigenvectorsOfTheFullProblem
   // residual at round-off of the reduction (1e-8 of |K phi|) and be M-orthonormal (1e-10),
   // both halves of every pair (cosine and sine) included: the solver's own output, since
   // TireMode keeps the first shape of a pair only.
-  const TireDesign& d = design_205();
-  MeshSettings ms = d.mesh;
-  ms.n_circ = 37;
-  ms.n_mer = 13;
-  const FeModel model(d, fetire::build_mesh(d, ms));
-  const InflatedState state = inflated(model, d.operating.pressure_pa);
+  const auto owner = model_on(37, 13);
+  const FeModel& model = *owner;
+  const InflatedState state = inflated(model, design_205().operating.pressure_pa);
   const VectorXd x = model.positions(state.u);
   fetire::SparseMatrix K;
   ASSERT_TRUE(model.assemble_tangent(x, K));
@@ -427,16 +431,12 @@ TEST(FeModalCyclic, ExpandedShapesAreMassOrthonormalEigenvectorsOfTheFullProblem
 TEST(FeModalCyclic, AGradedMeshIsNotCyclicAndFallsBackToLanczos) {
   // Graded circumferential spacing breaks the rotation symmetry: the automatic choice must take
   // Lanczos, and asking for the cyclic method must fail saying why.
-  const TireDesign& d = design_205();
-  MeshSettings ms = d.mesh;
-  ms.n_circ = 36;
-  ms.n_mer = 13;
-  ms.grading = fetire::CircumferentialGrading{2.0, 0.0, 0.5};
-  const FeModel model(d, fetire::build_mesh(d, ms));
+  const auto owner = model_on(36, 13, true);
+  const FeModel& model = *owner;
   std::string why;
   EXPECT_FALSE(fetire::cyclic_sectors(model, &why).has_value());
   EXPECT_NE(why.find("not uniform"), std::string::npos) << why;
-  const InflatedState state = inflated(model, d.operating.pressure_pa);
+  const InflatedState state = inflated(model, design_205().operating.pressure_pa);
   fetire::ModalAnalysisOptions o;
   o.modes = 10;
   const auto automatic = fetire::modal_analysis(model, state, o);
@@ -456,10 +456,8 @@ TEST(FeModalCyclic, InflationThroughOneSectorEqualsTheWholeModels) {
   // even ring; a graded mesh is not cyclic and takes the whole matrix.
   const TireDesign& d = design_205();
   for (const auto& [n_circ, n_mer] : {std::pair{37, 13}, std::pair{48, 17}}) {
-    MeshSettings ms = d.mesh;
-    ms.n_circ = n_circ;
-    ms.n_mer = n_mer;
-    const FeModel model(d, fetire::build_mesh(d, ms));
+    const auto owner = model_on(n_circ, n_mer);
+    const FeModel& model = *owner;
     fetire::InflationOptions o;
     o.pressure_pa = d.operating.pressure_pa;
     InflatedState whole, sector;
@@ -474,11 +472,8 @@ TEST(FeModalCyclic, InflationThroughOneSectorEqualsTheWholeModels) {
     EXPECT_LT((whole.u - sector.u).lpNorm<Eigen::Infinity>(), 1e-10) << n_circ << " x " << n_mer;
     EXPECT_NEAR(sector.volume_m3 / whole.volume_m3, 1.0, 1e-10);
   }
-  MeshSettings graded = d.mesh;
-  graded.n_circ = 36;
-  graded.n_mer = 13;
-  graded.grading = fetire::CircumferentialGrading{2.0, 0.0, 0.5};
-  const FeModel model(d, fetire::build_mesh(d, graded));
+  const auto graded = model_on(36, 13, true);
+  const FeModel& model = *graded;
   fetire::InflationOptions o;
   o.pressure_pa = d.operating.pressure_pa;
   InflatedState s;

@@ -46,6 +46,40 @@ SparseMatrix frame_matrix(const CyclicSectors& cs) {
   return T;
 }
 
+// Visits every entry of K (read from its lower triangle, both orientations) whose row lies in
+// a sector below `row_sectors`, in the node frames: f(row sector, local a, local b, sector offset
+// of the column, value) for the 3 x 3 block R_i^T K_ij R_j entry by entry (global (r, c) =
+// (3 i + alpha, 3 j + beta) adds R_i(alpha, p) K(r, c) R_j(beta, q) to local (p, q)).
+template <class F>
+void for_each_local_entry(const SparseMatrix& K, const CyclicSectors& cs, const std::vector<Eigen::Matrix3d>& frames,
+                          int row_sectors, F&& f) {
+  const int N = cs.sectors;
+  const auto visit = [&](int r, int c, double value) {
+    const int sr = cs.sector[static_cast<std::size_t>(r)];
+    if (sr >= row_sectors) return;
+    const int offset = ((cs.sector[static_cast<std::size_t>(c)] - sr) % N + N) % N;
+    const Eigen::Matrix3d& fr = frames[static_cast<std::size_t>(r / 3)];
+    const Eigen::Matrix3d& fc = frames[static_cast<std::size_t>(c / 3)];
+    const int ar = cs.local[static_cast<std::size_t>(r)] - r % 3, bc = cs.local[static_cast<std::size_t>(c)] - c % 3;
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) f(sr, ar + p, bc + q, offset, fr(r % 3, p) * value * fc(c % 3, q));
+  };
+  for (int c = 0; c < K.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(K, c); it; ++it) {
+      const int r = static_cast<int>(it.row());
+      if (r < c) continue;  // the lower triangle (K may hold both)
+      visit(r, c, it.value());
+      if (r != c) visit(c, r, it.value());
+    }
+}
+
+// The node frames of every free node (DOF / 3).
+std::vector<Eigen::Matrix3d> node_frames(const CyclicSectors& cs) {
+  std::vector<Eigen::Matrix3d> frames(cs.theta.size() / 3);
+  for (std::size_t d = 0; d < cs.theta.size(); d += 3) frames[d / 3] = cylindrical_frame(cs.theta[d]);
+  return frames;
+}
+
 struct WaveEigen {
   double omega2 = 0.0;
   int wave = 0;
@@ -270,11 +304,8 @@ std::optional<CyclicSectors> cyclic_sectors(const FeModel& model, std::string* w
   return cs;
 }
 
-WaveZeroReduction::WaveZeroReduction(CyclicSectors sectors) : sectors_(std::move(sectors)) {
-  const std::size_t n = sectors_.theta.size();
-  frames_.resize(n / 3);
-  for (std::size_t d = 0; d < n; d += 3) frames_[d / 3] = cylindrical_frame(sectors_.theta[d]);
-}
+WaveZeroReduction::WaveZeroReduction(CyclicSectors sectors)
+    : sectors_(std::move(sectors)), frames_(node_frames(sectors_)) {}
 
 Eigen::MatrixXd WaveZeroReduction::reduce(const SparseMatrix& K, const std::optional<RankOne>& rank_one) const {
   const CyclicSectors& cs = sectors_;
@@ -282,21 +313,7 @@ Eigen::MatrixXd WaveZeroReduction::reduce(const SparseMatrix& K, const std::opti
   Eigen::MatrixXd k0 = Eigen::MatrixXd::Zero(s, s);
   // global (r, c) = (3 i + alpha, 3 j + beta) of a sector-0 row adds R_i(alpha, p) K R_j(beta, q)
   // to local (p, q) of K_0, whatever the column's sector
-  const auto add = [&](int r, int c, double value) {
-    if (cs.sector[static_cast<std::size_t>(r)] != 0) return;
-    const Eigen::Matrix3d& fr = frames_[static_cast<std::size_t>(r / 3)];
-    const Eigen::Matrix3d& fc = frames_[static_cast<std::size_t>(c / 3)];
-    const int ar = cs.local[static_cast<std::size_t>(r)] - r % 3, bc = cs.local[static_cast<std::size_t>(c)] - c % 3;
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) k0(ar + p, bc + q) += fr(r % 3, p) * value * fc(c % 3, q);
-  };
-  for (int c = 0; c < K.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(K, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (r < c) continue;
-      add(r, c, it.value());
-      if (r != c) add(c, r, it.value());
-    }
+  for_each_local_entry(K, cs, frames_, 1, [&](int, int a, int b, int, double v) { k0(a, b) += v; });
   if (rank_one && rank_one->c != 0.0) {
     const Eigen::VectorXd u0 = restrict(rank_one->u);
     k0 += (cs.sectors * rank_one->c) * (u0 * u0.transpose());
@@ -351,34 +368,12 @@ ModalSolution solve_cyclic_modes(const SparseMatrix& K, const Eigen::VectorXd& m
   // with a >= b (the lower triangle of every K_n), and the same read from sector 1's rows,
   // which must be equal: the check that K is block circulant. K's stored lower triangle stands
   // for both (r, c) and (c, r); only rows of sectors 0 and 1 are visited.
-  std::vector<Eigen::Matrix3d> frame(static_cast<std::size_t>(n / 3));
-  for (int d = 0; d < n; d += 3) frame[static_cast<std::size_t>(d / 3)] = cylindrical_frame(cs.theta[static_cast<std::size_t>(d)]);
   std::map<std::array<int, 3>, double> rows0, rows1;  // (a, b, offset) -> M0^-1/2 K M0^-1/2
   double largest = 0.0;
-  const auto add = [&](int r, int c, double value) {
-    const int sr = cs.sector[static_cast<std::size_t>(r)];
-    if (sr > 1) return;
-    const int offset = ((cs.sector[static_cast<std::size_t>(c)] - sr) % N + N) % N;
-    const Eigen::Matrix3d& fr = frame[static_cast<std::size_t>(r / 3)];
-    const Eigen::Matrix3d& fc = frame[static_cast<std::size_t>(c / 3)];
-    const int ar = cs.local[static_cast<std::size_t>(r)] - r % 3, bc = cs.local[static_cast<std::size_t>(c)] - c % 3;
-    auto& target = sr == 0 ? rows0 : rows1;
-    // global (r, c) = (3 i + alpha, 3 j + beta) adds R_i(alpha, p) K R_j(beta, q) to local (p, q)
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) {
-        const int a = ar + p, b = bc + q;
-        if (a < b) continue;
-        const double v = m_inv_sqrt[a] * fr(r % 3, p) * value * fc(c % 3, q) * m_inv_sqrt[b];
-        if (v != 0.0) target[{a, b, offset}] += v;
-      }
-  };
-  for (int c = 0; c < K.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(K, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (r < c) continue;  // the lower triangle (K may hold both)
-      add(r, c, it.value());
-      if (r != c) add(c, r, it.value());
-    }
+  for_each_local_entry(K, cs, node_frames(cs), 2, [&](int sector, int a, int b, int offset, double value) {
+    if (a < b || value == 0.0) return;
+    (sector == 0 ? rows0 : rows1)[{a, b, offset}] += m_inv_sqrt[a] * value * m_inv_sqrt[b];
+  });
   for (const auto& [key, v] : rows0) largest = std::max(largest, std::abs(v));
   int w = 0;
   std::vector<WaveEntry> entries;
