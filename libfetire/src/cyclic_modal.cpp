@@ -86,7 +86,6 @@ struct WaveEigen {
   int index = 0;  // in the wave's ascending eigenvalues
 };
 
-
 // One entry of sector 0's rows: H_n(a, b) += value e^(i n offset Delta), a >= b.
 struct WaveEntry {
   int a = 0, b = 0, offset = 0;
@@ -94,8 +93,8 @@ struct WaveEntry {
 };
 
 // A Hermitian band matrix (lower band, half bandwidth w) and its Cholesky factor A = L L^H,
-// O(s w^2), and solves with it, O(s w); an optional rank-one term c g g^T (g real) by
-// Sherman-Morrison.
+// O(s w^2), and solves with it, O(s w) (no pivoting: used on H_n - sigma, positive definite
+// for a stable tire, and a non-positive pivot is reported).
 class HermitianBand {
  public:
   HermitianBand(int n, int w) : n_(n), w_(w), a_(static_cast<std::size_t>(n) * (w + 1), Complex(0.0)) {}
