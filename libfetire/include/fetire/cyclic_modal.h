@@ -13,9 +13,10 @@
 // for 0 < n < N/2 each eigenvalue is a degenerate pair of the full problem, with the real shapes
 // Re and Im of the expanded phi). The gas term c dV dV^T is cyclic with dV(k b) = dV_0(b) and
 // enters only n = 0, as N c dV_0 dV_0^T. Each K_n is s x s (165 on the default 72 x 25 mesh)
-// and, with the sector's nodes in meridional order, a band of half width w ~ 40: a complex band
-// Cholesky of H_n = M_0^-1/2 K_n M_0^-1/2 - sigma, O(s w^2), and shift-invert Lanczos for its
-// lowest eigenpairs, O(N s w^2) in all: linear in the DOF under refinement in both directions,
+// and, with the sector's nodes in meridional order, a band of half width w = 32 (the default
+// design on any mesh): a complex band Cholesky of H_n = M_0^-1/2 K_n M_0^-1/2 - sigma,
+// O(s w^2), and shift-invert Lanczos for its lowest eigenpairs, O(N s w^2) in all: linear in
+// the DOF under refinement in both directions,
 // against the whole model's sparse Cholesky (DOF^1.4-1.8 over 6k-20k DOF; docs/PERFORMANCE.md).
 //
 // A model qualifies when its sectors are the rotated copies of sector 0 (positions to 1e-9 of
