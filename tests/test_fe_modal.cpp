@@ -61,6 +61,17 @@ double quadratic_form(const fetire::SparseMatrix& lower, const VectorXd& phi) {
 }
 
 
+// The default design on an n_circ x n_mer mesh, optionally graded around (a factor 2 within
+// +-0.5 rad of the contact point).
+std::unique_ptr<FeModel> model_on(int n_circ, int n_mer, bool graded = false) {
+  const TireDesign& d = design_205();
+  MeshSettings ms = d.mesh;
+  ms.n_circ = n_circ;
+  ms.n_mer = n_mer;
+  if (graded) ms.grading = fetire::CircumferentialGrading{2.0, 0.0, 0.5};
+  return std::make_unique<FeModel>(d, fetire::build_mesh(d, ms));
+}
+
 // The default design on a 36 x 13 mesh (2.5k DOF), inflated to its nominal pressure, its lowest
 // `modes` eigenpairs, and the linearization they come from, assembled here from the triplet
 // outputs: K_T (lower triangle: evaluate_internal and the cavity Hessian with -p_g) with the
@@ -76,11 +87,8 @@ struct CoarseLinearization {
 
 CoarseLinearization coarse_linearization(int modes) {
   const TireDesign& d = design_205();
-  MeshSettings ms = d.mesh;
-  ms.n_circ = 36;
-  ms.n_mer = 13;
   CoarseLinearization c;
-  c.model = std::make_unique<FeModel>(d, fetire::build_mesh(d, ms));
+  c.model = model_on(36, 13);
   const FeModel& model = *c.model;
   c.state = inflated(model, d.operating.pressure_pa);
   fetire::ModalAnalysisOptions o;
@@ -334,17 +342,6 @@ TEST(FeModal, FreeDecayInTheTimeDomainReproducesTheModalDampingRatio) {
 // ----- the wave-number reduction (fetire/cyclic_modal.h) ------------------------------------
 
 namespace {
-
-// The default design on an n_circ x n_mer mesh, optionally graded around (a factor 2 within
-// +-0.5 rad of the contact point).
-std::unique_ptr<FeModel> model_on(int n_circ, int n_mer, bool graded = false) {
-  const TireDesign& d = design_205();
-  MeshSettings ms = d.mesh;
-  ms.n_circ = n_circ;
-  ms.n_mer = n_mer;
-  if (graded) ms.grading = fetire::CircumferentialGrading{2.0, 0.0, 0.5};
-  return std::make_unique<FeModel>(d, fetire::build_mesh(d, ms));
-}
 
 struct BothMethods {
   std::unique_ptr<FeModel> model;

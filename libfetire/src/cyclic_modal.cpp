@@ -31,21 +31,6 @@ Eigen::Matrix3d cylindrical_frame(double theta) {
   return r;
 }
 
-// The block-diagonal T of the node frames (u_global = T u_local).
-SparseMatrix frame_matrix(const CyclicSectors& cs) {
-  const int n = static_cast<int>(cs.theta.size());
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<std::size_t>(3 * n));
-  for (int d = 0; d < n; d += 3) {
-    const Eigen::Matrix3d r = cylindrical_frame(cs.theta[static_cast<std::size_t>(d)]);
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) t.emplace_back(d + a, d + b, r(a, b));
-  }
-  SparseMatrix T(n, n);
-  T.setFromTriplets(t.begin(), t.end());
-  return T;
-}
-
 // Visits every entry of K (read from its lower triangle, both orientations) whose row lies in
 // a sector below `row_sectors`, in the node frames: f(row sector, local a, local b, sector offset
 // of the column, value) for the 3 x 3 block R_i^T K_ij R_j entry by entry (global (r, c) =
@@ -164,16 +149,17 @@ bool wave_modes(const std::vector<WaveEntry>& entries, int s, int w, int wave, d
     return false;
   }
   // (A + c g g^T)^-1 b = A^-1 b - z (c g^T A^-1 b) / (1 + c g^T z), z = A^-1 g
+  const Eigen::VectorXcd gc = g.cast<Complex>();
   Eigen::VectorXcd z;
   Complex denominator(1.0);
   if (gas != 0.0) {
-    z = g.cast<Complex>();
+    z = gc;
     h.solve(z);
-    denominator += gas * g.cast<Complex>().dot(z);
+    denominator += gas * gc.dot(z);
   }
   const auto op = [&](Eigen::VectorXcd& x) {
     h.solve(x);
-    if (gas != 0.0) x -= z * (gas * g.cast<Complex>().dot(x) / denominator);
+    if (gas != 0.0) x -= z * (gas * gc.dot(x) / denominator);
     ++out.operations;
   };
   const int m_max = s;
@@ -353,15 +339,14 @@ ModalSolution solve_cyclic_modes(const SparseMatrix& K, const Eigen::VectorXd& m
   if (modes < 1) return done(Termination::kFailure, "modes must be >= 1");
   const double delta = 2.0 * std::numbers::pi / N;
 
-  const SparseMatrix T = frame_matrix(cs);
+  const std::vector<Eigen::Matrix3d> frames = node_frames(cs);  // u_global = R u_local per node
   Eigen::VectorXd m0(s), dv0 = Eigen::VectorXd::Zero(s);
-  Eigen::VectorXd dv_local;
-  if (rank_one) dv_local = T.transpose() * rank_one->u;
-  for (int i = 0; i < n; ++i)
-    if (cs.sector[static_cast<std::size_t>(i)] == 0) {
-      m0[cs.local[static_cast<std::size_t>(i)]] = mass[i];
-      if (rank_one) dv0[cs.local[static_cast<std::size_t>(i)]] = dv_local[i];
-    }
+  for (int d = 0; d < n; d += 3) {
+    if (cs.sector[static_cast<std::size_t>(d)] != 0) continue;
+    const int a = cs.local[static_cast<std::size_t>(d)];
+    m0.segment<3>(a) = mass.segment<3>(d);
+    if (rank_one) dv0.segment<3>(a) = frames[static_cast<std::size_t>(d / 3)].transpose() * rank_one->u.segment<3>(d);
+  }
   const Eigen::VectorXd m_inv_sqrt = m0.cwiseSqrt().cwiseInverse();
   // The entries K(0 a, k b) of sector 0's rows in the node frames, R_r^T K R_c block by block,
   // with a >= b (the lower triangle of every K_n), and the same read from sector 1's rows,
@@ -369,7 +354,7 @@ ModalSolution solve_cyclic_modes(const SparseMatrix& K, const Eigen::VectorXd& m
   // for both (r, c) and (c, r); only rows of sectors 0 and 1 are visited.
   std::map<std::array<int, 3>, double> rows0, rows1;  // (a, b, offset) -> M0^-1/2 K M0^-1/2
   double largest = 0.0;
-  for_each_local_entry(K, cs, node_frames(cs), 2, [&](int sector, int a, int b, int offset, double value) {
+  for_each_local_entry(K, cs, frames, 2, [&](int sector, int a, int b, int offset, double value) {
     if (a < b || value == 0.0) return;
     (sector == 0 ? rows0 : rows1)[{a, b, offset}] += m_inv_sqrt[a] * value * m_inv_sqrt[b];
   });
@@ -416,7 +401,7 @@ ModalSolution solve_cyclic_modes(const SparseMatrix& K, const Eigen::VectorXd& m
     std::nth_element(lambda.begin(), lambda.begin() + (modes - 1), lambda.end());
     return lambda[static_cast<std::size_t>(modes - 1)];
   };
-  for (int round = 0;; ++round) {
+  for (bool more = true; more;) {
     for (int wave = 0; wave < waves; ++wave) {
       if (!stale[static_cast<std::size_t>(wave)]) continue;
       std::string failure;
@@ -427,7 +412,7 @@ ModalSolution solve_cyclic_modes(const SparseMatrix& K, const Eigen::VectorXd& m
       sol.operations += found[static_cast<std::size_t>(wave)].operations;
     }
     const double cut = cut_off();
-    bool more = false;
+    more = false;
     for (int wave = 0; wave < waves; ++wave) {
       const WaveModes& f = found[static_cast<std::size_t>(wave)];
       if (!f.complete && static_cast<int>(f.lambda.size()) < s && !f.lambda.empty() && f.lambda.back() <= cut) {
@@ -435,7 +420,6 @@ ModalSolution solve_cyclic_modes(const SparseMatrix& K, const Eigen::VectorXd& m
         stale[static_cast<std::size_t>(wave)] = more = true;
       }
     }
-    if (!more) break;
   }
   std::vector<WaveEigen> all;
   for (int wave = 0; wave < waves; ++wave)
@@ -471,12 +455,12 @@ ModalSolution solve_cyclic_modes(const SparseMatrix& K, const Eigen::VectorXd& m
     std::vector<Complex> phase(static_cast<std::size_t>(N));
     for (int k = 0; k < N; ++k) phase[static_cast<std::size_t>(k)] = scale * std::polar(1.0, e.wave * k * delta);
     for (int part = 0; part < mult && col < count; ++part, ++col) {
-      Eigen::VectorXd local(n);
-      for (int i = 0; i < n; ++i) {
-        const Complex z = phi[cs.local[static_cast<std::size_t>(i)]] * phase[static_cast<std::size_t>(cs.sector[static_cast<std::size_t>(i)])];
-        local[i] = part == 0 ? z.real() : z.imag();
+      for (int d = 0; d < n; d += 3) {
+        const Complex turn = phase[static_cast<std::size_t>(cs.sector[static_cast<std::size_t>(d)])];
+        const Eigen::Vector3cd z = turn * phi.segment<3>(cs.local[static_cast<std::size_t>(d)]);
+        const Eigen::Vector3d local = part == 0 ? Eigen::Vector3d(z.real()) : Eigen::Vector3d(z.imag());
+        sol.shapes.col(col).segment<3>(d) = frames[static_cast<std::size_t>(d / 3)] * local;
       }
-      sol.shapes.col(col) = T * local;
       sol.omega2[col] = e.omega2;
       const double f = std::sqrt(std::abs(e.omega2)) / (2.0 * std::numbers::pi);
       sol.frequency_hz[col] = e.omega2 < 0.0 ? -f : f;

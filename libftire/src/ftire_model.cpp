@@ -272,6 +272,12 @@ FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
     return Eigen::VectorXd(bf.force + cf.force);
   };
   CyclicBandSolver band(belt.dof_count(), kBeltDofPerNode * 3 + kBeltDofPerNode - 1);
+  // The force scale includes the pressure load of one node, p b_p R Delta: the belt's internal
+  // forces (pretension, the springs balancing it) are of that order however small the net
+  // force is, and set the residual's round-off and the friction elements' stick/slip noise.
+  // Without it the first contact step of a high-pressure tire (net forces of a few N) asked
+  // for 1e-7 N absolute against internal forces of 1e4 N (a truck at 8.5 bar).
+  const double node_load = pressure * belt.pressure_width(pressure) * belt.radius() * belt.angle_step();
   Eigen::VectorXd r = residual(q, true);
   for (int it = 0; it <= options.max_iterations; ++it) {
     summary.iterations = it;
@@ -280,12 +286,6 @@ FTireStaticSummary solve_ftire_static(const FTireModel& model, const Road& road,
       summary.message = "the static residual is not finite";
       return summary;
     }
-    // The force scale includes the pressure load of one node, p b_p R Delta: the belt's internal
-    // forces (pretension, the springs balancing it) are of that order however small the net
-    // force is, and set the residual's round-off and the friction elements' stick/slip noise.
-    // Without it the first contact step of a high-pressure tire (net forces of a few N) asked
-    // for 1e-7 N absolute against internal forces of 1e4 N (a truck at 8.5 bar).
-    const double node_load = pressure * belt.pressure_width(pressure) * belt.radius() * belt.angle_step();
     const double scale =
         1.0 + node_load + cf.force.lpNorm<Eigen::Infinity>() + bf.force.lpNorm<Eigen::Infinity>();
     if (summary.residual_norm <= options.tolerance * scale) {
