@@ -5,7 +5,7 @@
 // after the runs a table gives each mesh's frequencies and their change against the design's
 // default mesh and the mesh twice as fine in both directions (the criterion: < 2 %).
 //
-// Sample run (about 2 min on 2 cores, the 144 x 97 mesh takes most of it):
+// Sample run (about 6 s on 2 cores since the modes by wave number; the 144 x 97 mesh the longest):
 //   ./build/bench/bench_fetire_convergence
 //   ./build/bench/bench_fetire_convergence --benchmark_filter='/72/'
 #include <benchmark/benchmark.h>

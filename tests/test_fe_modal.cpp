@@ -169,10 +169,11 @@ TEST(FeModal, DefaultDesignRigidBeltModesLieInTheMeasuredBands) {
 
 // The mesh criterion: the first 8 distinct mode families, matched by name, change by
 // less than 2 % from the default mesh (72 x 25) to one twice as fine in each direction
-// (144 x 49). Measured 2026-12-18: at most 1.94 % (in_plane_translation, 75.45 -> 73.98 Hz);
-// the next, in_plane_bending_2, 1.85 %. Around the circumference the tire converges to 0.1 %
-// already at 72 (the polar membrane reading); what is left is the meridian's 25 rows. Runtime:
-// two inflations and Lanczos solves, 11880 and 54864 DOF, about 6 s.
+// (144 x 49). Measured 2026-12-18 with the turn-weighted rows (fetire/mesh.h): at most 1.01 %
+// (out_of_plane_translation, 37.97 -> 38.36 Hz), the next out_of_plane_bending_3 0.80 %; with
+// rows by length alone 1.94 % (in_plane_translation). Around the circumference the tire
+// converges to 0.1 % already at 72 (the polar membrane reading); what is left is the
+// meridian's 25 rows. Runtime: two inflations and modal solves, 10152 and 51408 DOF, about 1 s.
 TEST(FeModal, FirstEightModeFamiliesChangeLessThanTwoPercentOnTheMeshTwiceAsFine) {
   const TireDesign& d = design_205();
   const auto frequencies = [&](int n_circ, int n_mer) {

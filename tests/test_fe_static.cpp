@@ -602,6 +602,34 @@ TEST(FeStatic, CircumferentialRefinementNearThePatchConverges) {
 
 }  // namespace
 
+// The mesh criterion for the static cases: F_z at the nominal deflection changes less
+// than 3 % from the default mesh (72 x 25) to one twice as fine in both directions (144 x 49).
+// The nominal deflection is the default mesh's at the design's nominal load (load control);
+// the fine mesh is pushed to that deflection. Both in 6 steps (friction makes the path matter a
+// little). Measured 2026-12-18 with the turn-weighted rows (fetire/mesh.h): 4825.0 N at
+// 18.86 mm against 4712.0 N, -2.34 %; with rows by length alone it was -3.01 %, the side wall
+// one segment. About 40 s (the fine mesh: 51 408 DOF).
+TEST(FeStatic, NominalDeflectionForceChangesLessThanThreePercentOnTheMeshTwiceAsFine) {
+  const TireSetup& coarse = setup(kDefaultDesign, 72, 25);
+  ASSERT_EQ(coarse.design.mesh.n_circ, 72);
+  ASSERT_EQ(coarse.design.mesh.n_mer, 25);
+  StaticOptions o;
+  o.load_n = coarse.design.operating.load_n;
+  o.steps = 6;
+  const CaseRun nominal = run_case(coarse, o);
+  ASSERT_TRUE(nominal.summary.converged()) << nominal.summary.BriefReport();
+  const StaticStepResult& c = nominal.summary.steps.back();
+  const TireSetup& fine = setup(kDefaultDesign, 144, 49);
+  const CaseRun refined = run_case(fine, deflection_case(StaticCase::kFlat, c.deflection_m, 6));
+  ASSERT_TRUE(refined.summary.converged()) << refined.summary.BriefReport();
+  const StaticStepResult& f = refined.summary.steps.back();
+  const double change = f.force_n.z() / c.force_n.z() - 1.0;
+  std::printf("[ figures  ] F_z at %.2f mm: 72 x 25 (%d DOF) %.1f N, 144 x 49 (%d DOF) %.1f N, %+.2f %%\n",
+              1e3 * c.deflection_m, coarse.model->dof(), c.force_n.z(), fine.model->dof(), f.force_n.z(),
+              100.0 * change);
+  EXPECT_LT(std::abs(change), 0.03);
+}
+
 // NewtonOptions::reuse_factorization (the static solver's default) changes how each Newton step
 // is solved, not the equations: with and without it a flat and a lateral case must reach the
 // same forces. Both runs stop at the same residual tolerance (1e-7 of the force scale) and the

@@ -328,33 +328,73 @@ TEST(Mesh, MeridionalRowsLieOnEveryRegionEndAndTheTreadEdge) {
   }
 }
 
-// The row counts are spent where the segments are longest (greedy minimax, which is optimal
-// for equal costs per step), after two segments for the interval at the rim (the bead row is
-// held in position only; fetire/mesh.h): no segment is longer than 2 x the uniform spacing
-// h = 2 L / (n_mer - 1) (at the default 25 rows the sidewall's 28.1 mm stays one segment,
-// 1.84 h, while the bead's 16.2 mm takes two; from 37 rows on within 1.5 h), and at the
-// default 72 x 25 the shortest one is the shortest breakpoint interval (the tread edge to the
-// shoulder end, 4.3 mm), not a sliver.
-TEST(Mesh, MeridionalRowsStayCloseToUniform) {
+// The row counts are spent where the segments' measure (length + 0.1 L x the angle the tangent
+// turns through, fetire/mesh.h) is largest, after two segments for the interval at the rim (the
+// bead row is held in position only). Checked here from the rows alone, with the turn
+// integrated independently (midpoint rule, 400 points per interval; the curvature is bounded,
+// so that is exact to 1e-5 of a segment's measure):
+// * at the default 25 rows the side wall (39 deg of turn in 28.1 mm) has two segments and the
+//   nearly flat crown four (33.1 mm, 2.16 h with h = 2 L / (n_mer - 1)); nothing is longer than
+//   the 2.5 h that bounds the crown's stretch;
+// * the greedy equidistributes: an interval above its minimum count had the largest measure
+//   per segment before its last step, so its measure per segment is at least (c - 1) / c
+//   (central interval: (c - 2) / c) of the largest; with 97 rows every such interval lies
+//   within a factor 0.6 of the largest (a uniform measure density);
+// * at 25 rows the shortest segment is the shortest breakpoint interval (the tread edge to the
+//   shoulder end, 4.3 mm), not a sliver.
+TEST(Mesh, MeridionalRowsEquidistributeLengthAndTurn) {
   const TireDesign& d = design_205();
-  const double bead_end = fetire::meridional_breakpoints(d).front();
+  std::vector<double> b = fetire::meridional_breakpoints(d);
+  const double len = d.cross_section.length_m(), bead_end = b.front();
+  b.insert(b.begin(), 0.0);
+  b.push_back(len);
+  auto measure = [&](double s0, double s1) {
+    double turn = 0.0;
+    const int n = 400;
+    for (int i = 0; i < n; ++i) turn += std::abs(d.cross_section.curvature(s0 + (i + 0.5) * (s1 - s0) / n));
+    return (s1 - s0) * (1.0 + 0.1 * len * turn / n);
+  };
   for (int n_mer : {25, 37, 49, 97}) {
     const TireMesh m = fetire::build_mesh(d, settings(24, n_mer));
-    const double h = 2 * m.half_length_m / (n_mer - 1);
+    const double h = 2 * len / (n_mer - 1);
+    // segments per half-meridian interval (the central one counted on the y < 0 half)
+    std::vector<int> count(b.size() - 1, 0);
     double longest = 0.0, shortest = 1.0;
     for (int j = 0; j + 1 < n_mer; ++j) {
       longest = std::max(longest, m.sigma_m[j + 1] - m.sigma_m[j]);
       shortest = std::min(shortest, m.sigma_m[j + 1] - m.sigma_m[j]);
+      if (m.sigma_m[j + 1] > len + 1e-12) continue;
+      const double mid = 0.5 * (m.sigma_m[j] + m.sigma_m[j + 1]);
+      for (std::size_t k = 0; k + 1 < b.size(); ++k)
+        if (mid > b[k] && mid < b[k + 1]) ++count[k];
     }
-    EXPECT_LT(longest, (n_mer >= 37 ? 1.5 : 2.0) * h) << n_mer;
+    EXPECT_LT(longest, 2.5 * h) << n_mer;
     EXPECT_LT(m.sigma_m[1], 0.5 * bead_end + 1e-12) << n_mer << ": one segment in the interval at the rim";
+    std::vector<double> per_segment(count.size());
+    for (std::size_t k = 0; k < count.size(); ++k) {
+      ASSERT_GT(count[k], 0) << n_mer << " interval " << k;
+      per_segment[k] = measure(b[k], b[k + 1]) / count[k];
+    }
+    const double largest = *std::max_element(per_segment.begin(), per_segment.end());
+    for (std::size_t k = 0; k < count.size(); ++k) {
+      const bool central = k + 1 == count.size();
+      const int minimum = k == 0 ? 2 : 1;
+      if (count[k] <= minimum) continue;
+      // the central interval's count here is half of its full count (one half-meridian)
+      const double full = central ? 2.0 * count[k] : count[k];
+      const double bound = n_mer == 97 ? 0.6 : (full - (central ? 2.0 : 1.0)) / full;
+      EXPECT_GE(per_segment[k], bound * largest - 1e-9) << n_mer << " interval " << k;
+    }
     if (n_mer == 25) {
       EXPECT_GT(shortest, 4e-3);
+      EXPECT_EQ(count[2], 2) << "the side wall";
+      EXPECT_EQ(count.back(), 2) << "the crown, per half";
+      EXPECT_NEAR(longest / h, 2.16, 0.01);
     }
   }
 }
 
-// Too few rows for one segment per interval with no segment longer than 2 x the uniform
+// Too few rows for one segment per interval with no segment longer than 2.5 x the uniform
 // spacing: first the rim interval's second segment, then the tread edge is dropped, then the rows fall back to uniform spacing; n_mer
 // is always honoured. On the 205/55 R16 (6 region ends and the tread edge per half), 17 rows
 // would fit all 15 intervals but leave the crown 2 segments of 62 mm (2.7 x the uniform 23 mm):

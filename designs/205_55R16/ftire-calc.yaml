@@ -6,7 +6,7 @@ identification:
   size: "205/55 R16 91V"
   name: "generic 205/55 R16 91V summer tire built from the passenger_car template (computed by fetire-calc run)"
 geometry:
-  rolling_circumference: 1.9472691512141882  # m
+  rolling_circumference: 1.946339502300603  # m
   overall_diameter: 0.632  # m
   section_width: 0.20593488699140727  # m
   rim_diameter: 0.4056  # m
@@ -20,7 +20,7 @@ geometry:
     y: [-0.081, -0.06075, -0.0405, -0.02025, 0.0, 0.02025, 0.0405, 0.06075, 0.081]  # m
     drop: [0.005994663541813272, 0.002204185019117455, 0.0013438021175221082, 0.0005328983339115134, 0.0, 0.0005328983339115134, 0.0013438021175221082, 0.002204185019117455, 0.005994663541813272]  # m
 mass:
-  total: 9.005751887507337  # kg
+  total: 9.013722111891592  # kg
   belt_fraction: 0.7  # -
 tread:
   rubber_modulus: 6e+06  # Pa
@@ -35,128 +35,128 @@ modal:
   - pressure: 250000.0  # Pa
     modes:
       out_of_plane_translation:
-        frequency: 37.897866011866476  # Hz
-        damping_ratio: 0.0180125045614382  # -
+        frequency: 37.97272539938516  # Hz
+        damping_ratio: 0.019201784207529438  # -
       out_of_plane_rotation:
-        frequency: 41.60306398042951  # Hz
-        damping_ratio: 0.023452927959449178  # -
+        frequency: 41.53341231507458  # Hz
+        damping_ratio: 0.02425104966245153  # -
       in_plane_rotation:
-        frequency: 49.02318651257118  # Hz
-        damping_ratio: 0.03541929339443025  # -
+        frequency: 49.02227615828927  # Hz
+        damping_ratio: 0.03522941769763263  # -
       in_plane_translation:
-        frequency: 75.44652433648503  # Hz
-        damping_ratio: 0.02361345798967396  # -
+        frequency: 74.43258724741763  # Hz
+        damping_ratio: 0.023340500520389905  # -
       out_of_plane_bending_2:
-        frequency: 83.3810953105311  # Hz
-        damping_ratio: 0.020511809834076574  # -
+        frequency: 82.23203009000153  # Hz
+        damping_ratio: 0.020322303742120715  # -
       in_plane_bending_2:
-        frequency: 98.6882313704817  # Hz
-        damping_ratio: 0.015750042967986724  # -
+        frequency: 97.33145697621494  # Hz
+        damping_ratio: 0.015360838028758211  # -
       in_plane_bending_3:
-        frequency: 120.52978878499019  # Hz
-        damping_ratio: 0.012307662130223775  # -
+        frequency: 119.15246427635698  # Hz
+        damping_ratio: 0.01196415617019425  # -
       out_of_plane_bending_3:
-        frequency: 124.59321628281178  # Hz
-        damping_ratio: 0.01757774322968115  # -
+        frequency: 122.41846520925722  # Hz
+        damping_ratio: 0.017293311813301324  # -
       in_plane_bending_4:
-        frequency: 141.7384623893076  # Hz
-        damping_ratio: 0.011653835891733251  # -
+        frequency: 140.491838473016  # Hz
+        damping_ratio: 0.01136367315357152  # -
       out_of_plane_bending_4:
-        frequency: 148.27916279247157  # Hz
-        damping_ratio: 0.01711102482319127  # -
+        frequency: 145.9547126849452  # Hz
+        damping_ratio: 0.016853933414483234  # -
       in_plane_bending_5:
-        frequency: 160.25481882412936  # Hz
-        damping_ratio: 0.01356953681639707  # -
+        frequency: 159.3495259580684  # Hz
+        damping_ratio: 0.01325714995289576  # -
       out_of_plane_bending_5:
-        frequency: 162.70166515785218  # Hz
-        damping_ratio: 0.019022963656940235  # -
+        frequency: 160.91921089615815  # Hz
+        damping_ratio: 0.018705787405526208  # -
       out_of_plane_bending_6:
-        frequency: 172.175524191933  # Hz
-        damping_ratio: 0.023842984576927125  # -
+        frequency: 171.42802693908698  # Hz
+        damping_ratio: 0.02321492167001137  # -
       in_plane_bending_6:
-        frequency: 173.80457768331704  # Hz
-        damping_ratio: 0.0193756027132818  # -
+        frequency: 173.6316652939262  # Hz
+        damping_ratio: 0.018755075269476906  # -
       out_of_plane_bending_7:
-        frequency: 178.39954979576527  # Hz
-        damping_ratio: 0.03279442443086637  # -
+        frequency: 179.04871253615624  # Hz
+        damping_ratio: 0.03135158311465522  # -
       in_plane_bending_7:
-        frequency: 181.3260723892516  # Hz
-        damping_ratio: 0.03044550035258769  # -
+        frequency: 182.40677717051028  # Hz
+        damping_ratio: 0.028967034690943746  # -
   - pressure: 2e+05  # Pa
     modes:
       out_of_plane_translation:
-        frequency: 35.21724087595921  # Hz
-        damping_ratio: 0.01820952176883035  # -
+        frequency: 35.372104247303994  # Hz
+        damping_ratio: 0.01959419487027134  # -
       out_of_plane_rotation:
-        frequency: 38.82189050805806  # Hz
-        damping_ratio: 0.02526425652785584  # -
+        frequency: 38.821584455672294  # Hz
+        damping_ratio: 0.02633341819134006  # -
       in_plane_rotation:
-        frequency: 46.75203963087888  # Hz
-        damping_ratio: 0.03847877904527909  # -
+        frequency: 46.729218561502826  # Hz
+        damping_ratio: 0.03827751934817075  # -
       in_plane_translation:
-        frequency: 71.05976156002912  # Hz
-        damping_ratio: 0.02571781748819789  # -
+        frequency: 70.03531010099493  # Hz
+        damping_ratio: 0.025551735766364443  # -
       out_of_plane_bending_2:
-        frequency: 77.91647000792655  # Hz
-        damping_ratio: 0.022639086453260144  # -
+        frequency: 76.78285768542943  # Hz
+        damping_ratio: 0.022517508744588445  # -
       in_plane_bending_2:
-        frequency: 91.60343016194642  # Hz
-        damping_ratio: 0.017581253992554068  # -
+        frequency: 90.23008973457377  # Hz
+        damping_ratio: 0.017199979483684964  # -
       in_plane_bending_3:
-        frequency: 110.92161338797702  # Hz
-        damping_ratio: 0.013973639096037108  # -
+        frequency: 109.53095383469486  # Hz
+        damping_ratio: 0.013595138420522892  # -
       out_of_plane_bending_3:
-        frequency: 115.75201071836011  # Hz
-        damping_ratio: 0.01955438081624969  # -
+        frequency: 113.61489336833326  # Hz
+        damping_ratio: 0.019246133959749896  # -
       in_plane_bending_4:
-        frequency: 129.969837238909  # Hz
-        damping_ratio: 0.013358624578425071  # -
+        frequency: 128.7044003151676  # Hz
+        damping_ratio: 0.01301335787688375  # -
       out_of_plane_bending_4:
-        frequency: 137.30463686349103  # Hz
-        damping_ratio: 0.019210554200436533  # -
+        frequency: 135.0238130751746  # Hz
+        damping_ratio: 0.018892684152290676  # -
       in_plane_bending_5:
-        frequency: 147.05962342079576  # Hz
-        damping_ratio: 0.015415298431338337  # -
+        frequency: 146.10463749092656  # Hz
+        damping_ratio: 0.015025192153030232  # -
       out_of_plane_bending_5:
-        frequency: 150.67452539727716  # Hz
-        damping_ratio: 0.02141568077893914  # -
+        frequency: 148.89009049869702  # Hz
+        damping_ratio: 0.021008914840029463  # -
       out_of_plane_bending_6:
-        frequency: 160.09956305197227  # Hz
-        damping_ratio: 0.02656871709931393  # -
+        frequency: 159.2397535876049  # Hz
+        damping_ratio: 0.025802947634907245  # -
       in_plane_bending_6:
-        frequency: 160.5167632039592  # Hz
-        damping_ratio: 0.02124620950319689  # -
+        frequency: 160.19338598783077  # Hz
+        damping_ratio: 0.020507746760099883  # -
       out_of_plane_bending_7:
-        frequency: 167.44249618586105  # Hz
-        damping_ratio: 0.03547936083955974  # -
+        frequency: 167.77849683842234  # Hz
+        damping_ratio: 0.033840560864203596  # -
       in_plane_bending_7:
-        frequency: 169.6737671038974  # Hz
-        damping_ratio: 0.03209245186043842  # -
+        frequency: 170.39632569011607  # Hz
+        damping_ratio: 0.030413266423613573  # -
 static:
   - pressure: 250000.0  # Pa
     flat:
-      deflection: [0.003994134747880164, 0.010110882829500938, 0.014554825591077517, 0.018879557208611567, 0.02323438403683991, 0.02740113448168878]  # m
-      fz: [836.0129159868274, 2474.864124225033, 3689.9699923143075, 4867.019378678797, 6081.934850071804, 7237.481106539159]  # N
+      deflection: [0.00398960140617656, 0.010114789262019402, 0.014619938224676351, 0.018992291449151082, 0.023367142654118774, 0.027591780420422037]  # m
+      fz: [834.1553997274183, 2458.525478543942, 3680.2788099521003, 4865.567759626254, 6078.740194659908, 7237.553805805171]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003994134747880164, 0.00817627485994393, 0.011384328265509214, 0.01490465007982887, 0.018723303992297456, 0.023881931034694208]  # m
-      fz: [773.8135956344711, 1769.5980625439752, 2481.4783133199503, 3220.8782380964885, 3944.277145251467, 4824.884602969593]  # N
+      deflection: [0.00398960140617656, 0.008157673336047626, 0.011418339985985897, 0.014958628266065426, 0.018811948742600944, 0.024001060350128906]  # m
+      fz: [775.2660884868048, 1756.0248287913514, 2476.9038612907502, 3216.0333666022793, 3941.6064777220954, 4824.896608692793]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003994134747880164, 0.009405532234921441, 0.014088023670745603, 0.018956349095477717, 0.023533417904181557, 0.028382708503988767]  # m
-      fz: [620.6442409678524, 1563.0699015230462, 2354.9810004818823, 3212.523377936455, 3915.754835808248, 4824.992606220255]  # N
+      deflection: [0.00398960140617656, 0.008650212861793833, 0.01288413317389376, 0.01726122199953688, 0.0213332761397095, 0.025762955714551873]  # m
+      fz: [705.3115274512058, 1594.3653827531405, 2382.0476399676772, 3236.041023041405, 4005.3473803324614, 4825.1198154556605]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
-      deflection: [0.0038457338480153654, 0.01896915860120292, 0.023126591483533524, 0.026522615412613266, 0.029691496702006673, 0.03270283126626058]  # m
-      fz: [350.2705485402005, 3630.5270194366467, 4675.854348135064, 5569.587729746197, 6424.338085148941, 7237.488041595641]  # N
+      deflection: [0.0038475030246242167, 0.01927949500958629, 0.02343008822229546, 0.026869750515322265, 0.03004002633507178, 0.03300489520675026]  # m
+      fz: [343.7498488021977, 3664.6927682238406, 4689.551081489122, 5585.654569615674, 6433.32648206141, 7237.5025045216325]  # N
     camber_cleat:
       camber: 0.10471975511965977  # rad
       cleat:
@@ -164,45 +164,45 @@ static:
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0038457338480153654, 0.01505048528179966, 0.018990127743830805, 0.02255324008619417, 0.02620350636386406, 0.029922296121925134]  # m
-      fz: [309.9352525216026, 2186.194400050329, 2896.8352617958926, 3529.2443327383194, 4191.522751723597, 4825.081790097186]  # N
+      deflection: [0.0038475030246242167, 0.01587408482158053, 0.019648985790731606, 0.023131529117831694, 0.026760167160378115, 0.03020012372929216]  # m
+      fz: [290.1544630735219, 2300.7095570603033, 2970.6990598196185, 3571.9832265095342, 4239.953772133975, 4825.004957329928]  # N
     rolling:
       - speed: 2.7777777777777777  # m/s
-        deflection: [0.003994134747880164, 0.010110882829500938, 0.014554825591077517, 0.018879557208611567, 0.02323438403683991, 0.02740113448168878]  # m
-        fz: [836.0129159868274, 2474.864124225033, 3689.9699923143075, 4867.019378678797, 6081.934850071804, 7237.481106539159]  # N
+        deflection: [0.00398960140617656, 0.010114789262019402, 0.014619938224676351, 0.018992291449151082, 0.023367142654118774, 0.027591780420422037]  # m
+        fz: [834.1553997274183, 2458.525478543942, 3680.2788099521003, 4865.567759626254, 6078.740194659908, 7237.553805805171]  # N
       - speed: 27.77777777777778  # m/s
-        deflection: [0.003994134747880164, 0.010110882829500938, 0.014554825591077517, 0.018879557208611567, 0.02323438403683991, 0.02740113448168878]  # m
-        fz: [877.8135617861687, 2598.6073304362844, 3874.468491930023, 5110.370347612737, 6386.031592575395, 7599.355161866117]  # N
-    lateral_stiffness: 128904.14988488695  # N/m
-    longitudinal_stiffness: 359174.8854702798  # N/m
-    torsional_stiffness: 4739.486720221281  # N m/rad
+        deflection: [0.00398960140617656, 0.010114789262019402, 0.014619938224676351, 0.018992291449151082, 0.023367142654118774, 0.027591780420422037]  # m
+        fz: [875.8631697137893, 2581.451752471139, 3864.2927504497056, 5108.846147607567, 6382.677204392904, 7599.43149609543]  # N
+    lateral_stiffness: 130116.10308612241  # N/m
+    longitudinal_stiffness: 355315.51164427155  # N/m
+    torsional_stiffness: 4663.367301588863  # N m/rad
     footprint:
-      length: 0.1208746478467107  # m
-      width: 0.15990438490337316  # m
+      length: 0.12100405197776712  # m
+      width: 0.16003260088119048  # m
   - pressure: 2e+05  # Pa
     flat:
-      deflection: [0.003989088448789829, 0.011113715471377465, 0.016360763158220864, 0.02163434485394241, 0.026741044074067234, 0.03184817609420715]  # m
-      fz: [728.8413790537778, 2378.3297181821317, 3588.532346463447, 4831.068260955573, 6038.850548507201, 7237.554742533369]  # N
+      deflection: [0.003984478659768115, 0.011123348446415887, 0.016419344445449867, 0.021783177866653874, 0.026903686864250362, 0.03197456452951415]  # m
+      fz: [726.7771264782556, 2367.8265478213043, 3573.660592285082, 4833.026909889091, 6037.052086249063, 7236.940411767985]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003989088448789829, 0.008843335491459738, 0.012702059824951036, 0.017051468170870897, 0.022115279432657994, 0.029531649766459046]  # m
-      fz: [681.0732953917573, 1672.5219034489073, 2392.0215408373656, 3122.97368918317, 3863.052181966355, 4824.766012427787]  # N
+      deflection: [0.003984478659768115, 0.008822292260606601, 0.012741230749441362, 0.017116224012045933, 0.022220371495919142, 0.029634659199810627]  # m
+      fz: [682.3815887537445, 1659.3552740050832, 2387.237604658793, 3118.56745887178, 3861.7675636493636, 4824.778347147942]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.003989088448789829, 0.010166851190081323, 0.015742732338560102, 0.021372041108169943, 0.02894280994183477, 0.034085732262038315]  # m
-      fz: [551.8494684610843, 1478.7215522604367, 2309.3221060522023, 2991.1203983321293, 4166.631848306098, 4824.761153927011]  # N
+      deflection: [0.003984478659768115, 0.00930859903514493, 0.014316703383742808, 0.019724927477679493, 0.02433665904447118, 0.03004498394485058]  # m
+      fz: [628.167258385661, 1509.3775763935832, 2291.4224011006622, 3227.8937185338223, 3877.5366996848734, 4824.79619329618]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
-      deflection: [0.0038459180394649537, 0.021284737070364542, 0.02613616974543396, 0.03005989097700729, 0.033747751850597245, 0.03728449093665758]  # m
-      fz: [305.7428358597097, 3586.5987462603784, 4652.142373851252, 5549.905443057799, 6405.579218121348, 7237.702304321978]  # N
+      deflection: [0.0038473580164250184, 0.02097075862583782, 0.02606740159929192, 0.030200582055886896, 0.03399419607744569, 0.037602914924225975]  # m
+      fz: [311.2440899691385, 3473.0980385573766, 4569.669292589531, 5510.474874719482, 6392.854832214392, 7237.500446214914]  # N
     camber_cleat:
       camber: 0.10471975511965977  # rad
       cleat:
@@ -210,21 +210,21 @@ static:
         height: 0.02  # m
         profile: rect
         edge: 0.0  # m
-      deflection: [0.0038459180394649537, 0.01679265693192257, 0.021484892200774937, 0.02587146787476712, 0.030255768043696278, 0.0356260634749128]  # m
-      fz: [270.5841264405519, 2129.7538867098883, 2838.1762251053783, 3500.6799294732305, 4124.852820669777, 4824.918720119754]  # N
+      deflection: [0.0038473580164250184, 0.0175944338500868, 0.0221432123770832, 0.026548137836139015, 0.030710070368695948, 0.035908214051367224]  # m
+      fz: [255.75643946857264, 2222.2383195101615, 2888.7370303242933, 3558.8002255946, 4149.579759971896, 4824.917853719955]  # N
     rolling:
       - speed: 2.7777777777777777  # m/s
-        deflection: [0.003989088448789829, 0.011113715471377465, 0.016360763158220864, 0.02163434485394241, 0.026741044074067234, 0.03184817609420715]  # m
-        fz: [728.8413790537778, 2378.3297181821317, 3588.532346463447, 4831.068260955573, 6038.850548507201, 7237.554742533369]  # N
+        deflection: [0.003984478659768115, 0.011123348446415887, 0.016419344445449867, 0.021783177866653874, 0.026903686864250362, 0.03197456452951415]  # m
+        fz: [726.7771264782556, 2367.8265478213043, 3573.660592285082, 4833.026909889091, 6037.052086249063, 7236.940411767985]  # N
       - speed: 27.77777777777778  # m/s
-        deflection: [0.003989088448789829, 0.011113715471377465, 0.016360763158220864, 0.02163434485394241, 0.026741044074067234, 0.03184817609420715]  # m
-        fz: [765.2834480064668, 2497.2462040912383, 3767.9589637866197, 5072.621674003352, 6340.793075932561, 7599.432479660038]  # N
-    lateral_stiffness: 113005.46874500133  # N/m
-    longitudinal_stiffness: 334984.0829119958  # N/m
-    torsional_stiffness: 5039.405737652631  # N m/rad
+        deflection: [0.003984478659768115, 0.011123348446415887, 0.016419344445449867, 0.021783177866653874, 0.026903686864250362, 0.03197456452951415]  # m
+        fz: [763.1159828021684, 2486.2178752123696, 3752.3436218993365, 5074.6782553835465, 6338.904690561516, 7598.787432356385]  # N
+    lateral_stiffness: 114554.58557903668  # N/m
+    longitudinal_stiffness: 329893.43318996555  # N/m
+    torsional_stiffness: 4894.120719577038  # N m/rad
     footprint:
-      length: 0.14636230180780713  # m
-      width: 0.1595693392048049  # m
+      length: 0.14652016783634106  # m
+      width: 0.1597312653623537  # m
 operating:
   nominal_pressure: 250000.0  # Pa
   nominal_load: 4825.0  # N
@@ -246,4 +246,74 @@ provenance:
     - path: "templates/passenger_car.yaml"
       sha256: "b43e66f364c4193d354e80be4ff9d1d4cd7876c3a1bb131e872802abe7ef0039"
   assumed: ["geometry.rolling_circumference", "mass.belt_fraction", "friction.adhesion", "friction.sliding", "static[0].rolling", "static[1].rolling"]
-  notes: "Computed by the FTire/calc cycle from the FE tire (FETire) of the design: mesh 72 x 25, 11880 DOF, at 2.5 bar and 2 bar. Computed: mass.total (FE mesh), modal (FETire/modal, named modes, modal strain energy damping), static flat, cleat_transversal, cleat_longitudinal, camber_flat, camber_cleat (FETire/static, load control), lateral/longitudinal/torsional stiffness (secant over the tangential travel at the nominal load, mu = 3), footprint (node extents at the nominal load). From the design: geometry, rim, tread, operating. Assumed (not computed): rolling_circumference = 2 pi (R_free - d_nom / 3); belt profile flat; belt_fraction 0.7; friction tables (mu 1.0 as the FE vertical cases); rolling curves = the static flat curve x 1.00 at 10 km/h and x 1.05 at 100 km/h."
+  notes: "Computed by the FTire/calc cycle from the FE tire (FETire) of the design: mesh 72 x 25, 10152 DOF, at 2.5 bar and 2 bar. Computed: mass.total (FE mesh), modal (FETire/modal, named modes, modal strain energy damping), static flat, cleat_transversal, cleat_longitudinal, camber_flat, camber_cleat (FETire/static, load control), lateral/longitudinal/torsional stiffness (secant over the tangential travel at the nominal load, mu = 3), footprint (node extents at the nominal load). From the design: geometry, rim, tread, operating. Assumed (not computed): rolling_circumference = 2 pi (R_free - d_nom / 3); belt profile flat; belt_fraction 0.7; friction tables (mu 1.0 as the FE vertical cases); rolling curves = the static flat curve x 1.00 at 10 km/h and x 1.05 at 100 km/h."
+---
+# Preprocessed internal data, written by preprocessing: current while
+# basic_data_sha256 is the SHA-256 of the first document's bytes and the preprocessing
+# version matches. Values are SI; their meaning is documented by the model.
+preprocessed:
+  basic_data_sha256: "355265fb5bcd7241bd13a7c9e73379ef7bafe514a6c803be2af11400eaeb3780"
+  preprocessing_version: "1"
+  hand_parameterized: false
+  internal:
+    belt_radius_m: 0.3045
+    belt_width_m: 0.15228
+    belt_pressure_width_m: 0.05089162389425614
+    belt_pressure_width_pressure_sensitivity: -0.6201999564720285
+    belt_mass_kg: 6.309605478324114
+    belt_reference_pressure_pa: 250000.0
+    belt_radial_stiffness_n_m2: 293641.57961737283
+    belt_radial_stiffness_quadratic_n_m3: 17702429.98720015
+    belt_radial_stiffness_cubic_n_m4: 0.0
+    belt_radial_damping_n_s_m2: 72.43393224490082
+    belt_radial_maxwell_stiffness_n_m2: 14682.078980868642
+    belt_radial_maxwell_damping_n_s_m2: 29.364157961737284
+    belt_radial_friction_stiffness_n_m2: 841238.9200557076
+    belt_radial_friction_force_n_m: 841.2389200557076
+    belt_radial_pressure_sensitivity: 2.7797773555666283
+    belt_radial_damping_pressure_sensitivity: -0.12176764322889613
+    belt_radial_friction_stiffness_pressure_sensitivity: -0.14942982334112068
+    belt_radial_stiffness_quadratic_pressure_sensitivity: -0.5659892510426413
+    belt_radial_friction_force_pressure_sensitivity: -0.1494298233411218
+    belt_tangential_stiffness_n_m2: 312882.8224167328
+    belt_tangential_stiffness_quadratic_n_m3: 0.0
+    belt_tangential_stiffness_cubic_n_m4: 0.0
+    belt_tangential_damping_n_s_m2: 71.57211327282182
+    belt_tangential_maxwell_stiffness_n_m2: 0.0
+    belt_tangential_maxwell_damping_n_s_m2: 0.0
+    belt_tangential_friction_stiffness_n_m2: 0.0
+    belt_tangential_friction_force_n_m: 0.0
+    belt_tangential_pressure_sensitivity: 0.4568183971965324
+    belt_tangential_damping_pressure_sensitivity: -0.178492725791235
+    belt_tangential_friction_stiffness_pressure_sensitivity: 0.4568183971965324
+    belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.4568183971965324
+    belt_tangential_friction_force_pressure_sensitivity: 0.0
+    belt_lateral_stiffness_n_m2: 187732.00290678543
+    belt_lateral_stiffness_quadratic_n_m3: 0.0
+    belt_lateral_stiffness_cubic_n_m4: 0.0
+    belt_lateral_damping_n_s_m2: 30.21748095019375
+    belt_lateral_maxwell_stiffness_n_m2: 0.0
+    belt_lateral_maxwell_damping_n_s_m2: 0.0
+    belt_lateral_friction_stiffness_n_m2: 0.0
+    belt_lateral_friction_force_n_m: 0.0
+    belt_lateral_pressure_sensitivity: 0.6614135101136993
+    belt_lateral_damping_pressure_sensitivity: 0.24725000407226755
+    belt_lateral_friction_stiffness_pressure_sensitivity: 0.6614135101136993
+    belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.6614135101136993
+    belt_lateral_friction_force_pressure_sensitivity: 0.0
+    belt_torsion_to_rim_stiffness_n_rad: 0.0
+    belt_torsion_to_rim_damping_n_s_rad: 1.0566800705107062
+    belt_torsion_to_rim_pressure_sensitivity: 0.0
+    belt_torsion_to_rim_damping_pressure_sensitivity: -0.9900966584472106
+    belt_bending_to_rim_stiffness_n_rad: 4043.8021984136994
+    belt_bending_to_rim_damping_n_s_rad: 0.0
+    belt_bending_to_rim_pressure_sensitivity: -6.52398048277297
+    belt_bending_to_rim_damping_pressure_sensitivity: 0.0
+    belt_extension_stiffness_n: 3045600.0
+    belt_extension_pressure_sensitivity: 0.0
+    belt_in_plane_bending_stiffness_n_m2: 101.68891547367099
+    belt_in_plane_bending_pressure_sensitivity: 1.5878619622237404
+    belt_out_of_plane_bending_stiffness_n_m2: 837.0373054464002
+    belt_out_of_plane_bending_pressure_sensitivity: -0.0
+    belt_torsion_stiffness_n_m2: 71.87770631923199
+    belt_torsion_pressure_sensitivity: -11.951947017227482

@@ -75,7 +75,7 @@ operating:
 mesh:
   n_circ: 144                    # nodes around: 2.5 deg, 23.6 mm at the tread (the passenger designs' 72 give 27.6 mm);
                                  # with 72 the 20 mm calc cleat falls between the tread nodes (12 mm from the nearest)
-  n_mer: 27                      # nodes bead to bead: 144 x 27 = 3888 shell nodes; at 25 the rows of
+  n_mer: 29                      # nodes bead to bead: 144 x 29 = 4176 shell nodes; at 27 the rows of
                                  # fetire/mesh.h leave the crown 4 segments of 50 mm, whose tread nodes
                                  # (13 mm from the centre row) miss the 20 mm longitudinal calc cleat
   tread_nodes_per_quad: 4        # the seed's default (Fig. 18)

@@ -107,33 +107,59 @@ std::vector<double> meridional_rows(const TireDesign& design, int n_mer) {
   // the default 205/55 R16 at 25 rows that one segment put out_of_plane_translation 2.3 %
   // above its converged value (docs/fetire-model.md, "Meridional discretization").
   const int central_min = n_seg % 2 == 1 ? 1 : 2;
+  // An interval's measure is its length plus rho times the angle its tangent turns through,
+  // rho = kTurnWeight L: the greedy then spends rows where the section curves (the side wall,
+  // which carries the flexing under load) before the flat crown, and scaled sections get the
+  // same rows. On the default 205/55 R16 at 25 rows this gives the side wall (39 deg of turn
+  // in 28 mm) its second segment for the crown's third pair: F_z at the nominal deflection
+  // then lies 2.5 % above the mesh twice as fine instead of 3.0 %, the first eight mode
+  // families within 1.0 % instead of 1.9 %, on 15 % fewer DOF (docs/fetire-model.md,
+  // "Meridional discretization"). Any rho in 0.05 - 0.2 L gives those rows there.
+  constexpr double kTurnWeight = 0.1;
   for (bool with_tread_edge : {true, false}) {
     const std::vector<double> b = meridional_breakpoints(design, with_tread_edge);
     const int m = static_cast<int>(b.size());
-    std::vector<double> length(static_cast<std::size_t>(m) + 1);
-    for (int k = 0; k < m; ++k) length[k] = b[k] - (k == 0 ? 0.0 : b[k - 1]);
-    length[m] = 2.0 * (len - (m == 0 ? 0.0 : b[m - 1]));
+    std::vector<double> length(static_cast<std::size_t>(m) + 1), turn(length.size());
+    for (int k = 0; k <= m; ++k) {
+      const double s0 = k == 0 ? 0.0 : b[k - 1], s1 = k == m ? len : b[k];
+      length[k] = s1 - s0;
+      turn[k] = gauss([&](double s) { return std::abs(design.cross_section.curvature(s)); }, s0, s1, 16);
+    }
+    length[m] *= 2.0;  // the central interval spans both halves
+    turn[m] *= 2.0;
     for (int first_min : {2, 1}) {
       if (m == 0 && first_min == 2) continue;
       const int fixed = 2 * (m + first_min - 1) + central_min;  // the minimum counts
       if (n_seg < fixed) continue;  // too few rows for the minimum per interval
-      std::vector<int> count(static_cast<std::size_t>(m) + 1, 1);
-      count[m] = central_min;
-      if (m > 0) count[0] = first_min;
-      // greedy minimax: each step spends 2 segments (one per half, or 2 on the central
-      // interval) on the interval with the longest segments; this minimizes the longest segment
-      for (int left = n_seg - fixed; left > 0; left -= 2) {
-        int worst = 0;
-        for (int k = 1; k <= m; ++k)
-          if (length[k] / count[k] > length[worst] / count[worst]) worst = k;
-        count[worst] += worst == m ? 2 : 1;
+      // with the turn weight first; when that would stretch the crown too far, by length alone
+      std::vector<int> count;
+      bool accepted = false;
+      for (double rho : {kTurnWeight * len, 0.0}) {
+        count.assign(static_cast<std::size_t>(m) + 1, 1);
+        count[m] = central_min;
+        if (m > 0) count[0] = first_min;
+        // greedy minimax: each step spends 2 segments (one per half, or 2 on the central
+        // interval) on the interval with the largest measure per segment
+        auto per_segment = [&](int k) { return (length[k] + rho * turn[k]) / count[k]; };
+        for (int left = n_seg - fixed; left > 0; left -= 2) {
+          int worst = 0;
+          for (int k = 1; k <= m; ++k)
+            if (per_segment(k) > per_segment(worst)) worst = k;
+          count[worst] += worst == m ? 2 : 1;
+        }
+        // on a coarse meridian the minimum counts of the short intervals can starve the long
+        // ones: accept the rows only if no segment exceeds kMaxStretch x the uniform spacing.
+        // With the turn weight the flat crown's segments are longer than uniform by design
+        // (2.16 x on the default design at 25 rows); 2.5 x still bounds the starvation.
+        constexpr double kMaxStretch = 2.5;
+        double longest = 0.0;
+        for (int k = 0; k <= m; ++k) longest = std::max(longest, length[k] / count[k]);
+        if (longest <= kMaxStretch * 2.0 * len / n_seg) {
+          accepted = true;
+          break;
+        }
       }
-      // on a coarse meridian the minimum counts of the short intervals can starve the long
-      // ones: accept the rows only if no segment exceeds kMaxStretch x the uniform spacing
-      constexpr double kMaxStretch = 2.0;
-      double longest = 0.0;
-      for (int k = 0; k <= m; ++k) longest = std::max(longest, length[k] / count[k]);
-      if (longest > kMaxStretch * 2.0 * len / n_seg) continue;
+      if (!accepted) continue;
       int j = 0;
       double start = 0.0;
       for (int k = 0; k < m; ++k) {

@@ -14,13 +14,13 @@ expect_none() {
 # ---- info
 expect_rc 0 "info on the default design" -- "$calc" info "$design" --json "$tmp/info.json"
 expect_grep "$tmp/out" "72 x 25 (n_circ x n_mer)" "info prints the mesh size"
-expect_grep "$tmp/out" "DOF       11880" "info prints the DOF"
+expect_grep "$tmp/out" "DOF       10152" "info prints the DOF"
 expect_grep "$tmp/out" "belt_zenith" "info lists the regions"
 expect_grep "$tmp/out" "A \[N/m\]" "info prints A with its unit"
 expect_grep "$tmp/out" "D \[N m\]" "info prints D with its unit"
 expect_grep "$tmp/out" "not carried" "info says what the shell does not carry"
 expect_grep "$tmp/out" " L at the reference" "info prints the cavity volume in litres"
-for key in '"dof": 11880' '"mass_kg"' '"cavity_volume_m3"' '"regions"' '"name": "bead"' '"nodes"' '"quads"' \
+for key in '"dof": 10152' '"mass_kg"' '"cavity_volume_m3"' '"regions"' '"name": "bead"' '"nodes"' '"quads"' \
            '"a_n_per_m"' '"b_n"' '"d_nm"' '"n_circ": 72' '"n_mer": 25'; do
   expect_grep "$tmp/info.json" "$key" "info JSON has $key"
 done

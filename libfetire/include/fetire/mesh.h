@@ -14,7 +14,8 @@
 // mirrored half) over the zenith (sigma = L, y = 0) to the bead at y > 0 (j = n_mer - 1). The
 // half-line arc length of meridian position sigma is s = sigma for sigma <= L, 2 L - sigma
 // beyond. Node rows lie on every region end and on the tread edge, uniform in sigma between
-// them (meridional_rows()), so every region has at least one row of quads of its own.
+// them, with more rows where the section curves (meridional_rows()), so every region has at
+// least one row of quads of its own.
 //
 // Indexing: node (i, j) -> i * n_mer + j with i the circumferential and j the meridional index;
 // i wraps (i = n_circ is i = 0). Quad (i, j), j < n_mer - 1, has the nodes (i, j), (i + 1, j),
@@ -143,13 +144,16 @@ std::vector<double> meridional_breakpoints(const TireDesign& design, bool with_t
 /// their mirrors 2 L - b_k into 2 m + 1 intervals; each gets n_k >= 1 equal segments, the two
 /// intervals at the rims n_0 >= 2, mirror intervals equal counts, sum n_k = n_mer - 1 (the
 /// central interval across the zenith takes the parity of n_mer - 1). The counts are chosen
-/// greedily to minimize the longest segment. Then every segment lies in one region and on one
+/// greedily to minimize the largest measure per segment, an interval's measure being its length
+/// plus 0.1 L times the angle its tangent turns through: rows go to the curved side wall before
+/// the flat crown (and the same rows to a scaled section). Then every segment lies in one region and on one
 /// side of the tread edge, so the quad midpoint rule of the region and tread assignment is
 /// exact. Why two at the rim: the bead row is held in position only, so one segment there
 /// turns about it as a link with no bending cross of its region inside, which on the default
 /// design put the out-of-plane modes 2 % above their converged values at 25 rows. When the
-/// minimum counts would leave a segment longer than 2 x the uniform spacing 2 L / (n_mer - 1)
-/// (or do not fit), the rim intervals fall back to one segment, then the tread edge is
+/// counts would leave a segment longer than 2.5 x the uniform spacing 2 L / (n_mer - 1), the
+/// counts by length alone are tried; when those do too (or the minimum counts do not fit), the
+/// rim intervals fall back to one segment, then the tread edge is
 /// dropped (with two, then one at the rim); failing all (n_mer below about 2 x regions + 3 on
 /// the shipped designs), rows are uniform in sigma.
 std::vector<double> meridional_rows(const TireDesign& design, int n_mer);
