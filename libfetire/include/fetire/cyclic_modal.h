@@ -12,7 +12,7 @@
 // whose eigenvalues are exactly those of the full problem (n and N - n are complex conjugates:
 // for 0 < n < N/2 each eigenvalue is a degenerate pair of the full problem, with the real shapes
 // Re and Im of the expanded phi). The gas term c dV dV^T is cyclic with dV(k b) = dV_0(b) and
-// enters only n = 0, as N c dV_0 dV_0^T. Each K_n is s x s (165 on the default 72 x 25 mesh)
+// enters only n = 0, as N c dV_0 dV_0^T. Each K_n is s x s (141 on the default 72 x 25 mesh)
 // and, with the sector's nodes in meridional order, a band of half width w = 32 (the default
 // design on any mesh): a complex band Cholesky of H_n = M_0^-1/2 K_n M_0^-1/2 - sigma,
 // O(s w^2), and shift-invert Lanczos for its lowest eigenpairs, O(N s w^2) in all: linear in
