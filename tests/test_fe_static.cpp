@@ -8,6 +8,8 @@
 // cx / cy of the default design) are printed with the test that measures them.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
@@ -177,6 +179,63 @@ TEST(ContactKernel, AFrozenBoundAboveTheCurrentNormalForceIsCappedSoLiftOffIsCon
     EXPECT_LE((r.stiffness_n_m * t - k_fd * t).norm(), 1e-6 * r.stiffness_n_m.norm())
         << "analytic\n" << r.stiffness_n_m << "\nfinite differences\n" << k_fd;
   EXPECT_LE((r.stiffness_n_m - r.stiffness_n_m.transpose()).norm(), 1e-12 * r.stiffness_n_m.norm());
+}
+
+// What RoadContact differences on tilted planes (contact.cpp): the kernel with the frozen bound
+// held (cap_bound = false, F_b at its capped value) and continued past lift-off (extended).
+// Its full finite-difference K must then equal the analytic (2), which leaves out dF_b/dF_n,
+// in the capped range and for a node that barely touches (F_n = 0.1 N, below k_n h at the
+// differencing step h = 1e-6 m used here): differenced through the cap or the lift-off, the
+// same node shows the unsymmetric block mu k_n e n^T (the capped node) or loses its whole force
+// on one side of the stencil (the barely touching one), and the symmetric part is indefinite,
+// which is what stalled Newton where tread nodes touched down on a rounded cleat edge. The
+// extended kernel past lift-off gives F_n = lambda - k_n g < 0, counted active, the friction at
+// the held bound. Tolerance 1e-6 of |K| as in TangentMatchesFiniteDifferences (the force is
+// linear in the normal direction here, so the larger step costs no truncation error).
+TEST(ContactKernel, TheHeldAndExtendedKernelDifferencesToTheAnalyticTangent) {
+  const ftire::FrictionLaw law(friction_table(1.0, {0.0}, {0.9}));
+  const ContactNodeParams par{1e6, 3e5, 1e-4};
+  const ContactFriction fr{FrictionModel::kCoulomb, &law, FrictionBound::kFrozen, 0.01};
+  ContactFriction held = fr;
+  held.cap_bound = false;
+  const ContactPlane pl = tilted_plane();
+  const Eigen::Vector3d slid = 2e-3 * (pl.t1 + 0.5 * pl.t2).normalized();  // sliding throughout
+  const double h_fd = 1e-6;
+  for (const double gap : {-1e-4, -1e-7}) {  // F_n = 100 N (capped: F_b = 200 N), F_n = 0.1 N
+    ContactNodeHistory h;
+    h.anchor = pl.point;
+    h.friction_bound_n = 200.0;
+    const Eigen::Vector3d x = pl.point + gap * pl.normal + slid;
+    const ContactNodeResult r = contact_node(par, fr, pl, h, x);
+    ASSERT_TRUE(r.active && r.sliding) << gap;
+    ContactNodeHistory hh = h;
+    hh.friction_bound_n = std::min(h.friction_bound_n, r.normal_force_n);
+    Eigen::Matrix3d k_held, k_plain;
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Vector3d xp = x, xm = x;
+      xp(c) += h_fd;
+      xm(c) -= h_fd;
+      k_held.col(c) = -(contact_node(par, held, pl, hh, xp, true).force_n -
+                        contact_node(par, held, pl, hh, xm, true).force_n) / (2.0 * h_fd);
+      k_plain.col(c) = -(contact_node(par, fr, pl, h, xp).force_n - contact_node(par, fr, pl, h, xm).force_n) /
+                       (2.0 * h_fd);
+    }
+    EXPECT_LE((k_held - r.stiffness_n_m).norm(), 1e-6 * r.stiffness_n_m.norm())
+        << gap << "\nanalytic\n" << r.stiffness_n_m << "\nheld and extended\n" << k_held;
+    const Eigen::Matrix3d sym = 0.5 * (k_plain + k_plain.transpose());
+    EXPECT_LT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sym).eigenvalues()(0), -1e3)
+        << gap << ": the plain differences are expected indefinite here\n" << k_plain;
+  }
+  // past lift-off: the linear continuation, counted active
+  ContactNodeHistory h;
+  h.anchor = pl.point;
+  h.friction_bound_n = 50.0;
+  const ContactNodeResult off = contact_node(par, held, pl, h, pl.point + 1e-6 * pl.normal + slid, true);
+  EXPECT_TRUE(off.active);
+  EXPECT_NEAR(off.normal_force_n, -1.0, 1e-9);
+  const double ft = (off.force_n - off.force_n.dot(pl.normal) * pl.normal).norm();
+  EXPECT_NEAR(ft, 0.9 * 50.0, 1e-9);
+  EXPECT_FALSE(contact_node(par, fr, pl, h, pl.point + 1e-6 * pl.normal + slid).active);
 }
 
 // A block pressed on the plane (F_n = 100 N) and pulled along t1 in steps of 1 um, each step
@@ -601,6 +660,42 @@ TEST(FeStatic, CircumferentialRefinementNearThePatchConverges) {
 }
 
 }  // namespace
+
+// Rounded cleat edges under the tread nodes. On 36 x 13 the tread nodes next to the contact
+// point lie 13.8 mm from it, on the arc of a 40 mm cleat rounded with 8 or 10 mm (the arc starts
+// at 12 or 10 mm, so they touch down on it, 13 or 22 deg from its top). Before the finite-difference
+// tangent of tilted planes held the friction bound and continued the force past lift-off
+// (contact.cpp) both failed in the first load step (Newton stalled at |r| = 0.6-89 N, 6
+// cutbacks); now both reach 3000 N in 5 load-controlled steps (measured 241 and 533 Newton
+// iterations, about 1.5 s each). Checked: convergence, the load, global equilibrium (1e-6
+// relative, as in FlatHubLoadBalancesRoadLoad...), and that the rounded bar, whose flat top is
+// narrower (16 or 20 mm against 40), needs more deflection than the rectangular one for the same
+// force. The 5 mm round edge of the default mesh's 20 x 20 mm cleat (the nodes at 7.2 mm, on the
+// arc from 5 mm) converges the same way (docs/fetire-static.md, "Cleat edges").
+TEST(FeStatic, TreadNodesTouchingDownOnARoundedCleatEdgeConverge) {
+  const TireSetup& s = setup(kDefaultDesign, 36, 13);
+  auto run_cleat = [&](const std::string& spec) {
+    StaticOptions o;
+    o.load_case = StaticCase::kCleatTransversal;
+    o.cleat = ftire::parse_cleat_spec(spec);
+    o.load_n = 3000.0;
+    o.steps = 5;
+    return run_case(s, o);
+  };
+  const CaseRun rect = run_cleat("40x20");
+  ASSERT_TRUE(rect.summary.converged()) << rect.summary.BriefReport();
+  for (const char* spec : {"40x20:profile=round:edge=8mm", "40x20:profile=round:edge=10mm"}) {
+    const CaseRun run = run_cleat(spec);
+    ASSERT_TRUE(run.summary.converged()) << spec << ": " << run.summary.BriefReport();
+    const StaticStepResult& r = run.summary.steps.back();
+    EXPECT_NEAR(r.force_n.z(), 3000.0, 1e-4 * 3000.0) << spec;
+    EXPECT_LE((r.hub_force_n - r.force_n).norm(), 1e-6 * r.force_n.norm()) << spec;
+    EXPECT_GT(r.deflection_m, rect.summary.steps.back().deflection_m) << spec;
+    std::printf("[ figures  ] %s: d = %.2f mm at %.0f N (rectangular: %.2f mm), %d Newton iterations\n", spec,
+                1e3 * r.deflection_m, r.force_n.z(), 1e3 * rect.summary.steps.back().deflection_m,
+                run.summary.newton_iterations);
+  }
+}
 
 // The mesh criterion for the static cases: F_z at the nominal deflection changes less
 // than 3 % from the default mesh (72 x 25) to one twice as fine in both directions (144 x 49).

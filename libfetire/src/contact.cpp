@@ -16,14 +16,14 @@ constexpr double kPlaneDifferenceStep = 1e-7;
 
 ContactNodeResult contact_node(const ContactNodeParams& params, const ContactFriction& friction,
                                const ContactPlane& plane, const ContactNodeHistory& previous,
-                               const Eigen::Vector3d& x) {
+                               const Eigen::Vector3d& x, bool extended) {
   assert(params.normal_penalty_n_m > 0.0 && params.tributary_area_m2 > 0.0);
   ContactNodeResult r;
   const Eigen::Vector3d& n = plane.normal;
   // g = n . (x - p0); F_n = lambda - k_n g where positive
   r.gap_m = n.dot(x - plane.point);
   const double fn = previous.multiplier_n - params.normal_penalty_n_m * r.gap_m;
-  if (!(fn > 0.0)) {
+  if (!(fn > 0.0) && !extended) {
     r.history = ContactNodeHistory{0.0, x - r.gap_m * n, true, 0.0};
     return r;
   }
@@ -47,7 +47,8 @@ ContactNodeResult contact_node(const ContactNodeParams& params, const ContactFri
   // frozen: F_b, but never above the current F_n, so that a node lifting off loses its friction
   // continuously (an uncapped F_b dropped to 0 at F_n = 0: a jump of mu F_b in the residual that
   // Newton cannot converge across); the cap's dF_b/dF_n is left out of K (see contact.h)
-  const double fb = frozen ? std::min(fn, std::max(0.0, previous.friction_bound_n)) : fn;
+  const double fb_frozen = std::max(0.0, previous.friction_bound_n);
+  const double fb = frozen ? (friction.cap_bound ? std::min(fn, fb_frozen) : fb_frozen) : std::max(0.0, fn);
   Eigen::Matrix<double, 3, 2> E;
   E.col(0) = plane.t1;
   E.col(1) = plane.t2;
@@ -195,13 +196,26 @@ void RoadContact::evaluate(const Eigen::VectorXd& x, bool want_stiffness, Contac
       // node, which (2) leaves out, and at a cleat's edge its tilt changes over the sampling
       // width of tangent_plane. The node's K by central differences of (1) with the plane
       // re-computed at each position (six kernel calls, history fixed) keeps Newton's rate there.
+      // The frozen bound is held at its capped value here, min(F_b, F_n(x_k)): differenced
+      // through the cap, a sliding node whose F_n fell below F_b got the block mu k_n e n^T that
+      // (2) leaves out, and its symmetric part made the tangent indefinite (the 5 mm round
+      // cleat edge: Newton stalled at |r| ~ 0.3 N as the first nodes touched down on the arc).
+      // The normal force is continued past lift-off for the same reason: a node touching down
+      // with F_n below k_n h (about 1 N) would lose its whole force, friction included, on one
+      // side of the stencil (a 9 mm round edge: eigenvalues of -2e5 N/m at 0.3 N).
+      ContactNodeHistory held = history;
+      ContactFriction held_friction = friction;
+      if (friction.bound == FrictionBound::kFrozen) {
+        held.friction_bound_n = std::min(r.normal_force_n, std::max(0.0, history.friction_bound_n));
+        held_friction.cap_bound = false;
+      }
       const double h = kPlaneDifferenceStep;
       for (int c = 0; c < 3; ++c) {
         Eigen::Vector3d xp = xk, xm = xk;
         xp(c) += h;
         xm(c) -= h;
-        const Eigen::Vector3d fp = contact_node(params_[i], friction, plane_at(xp), history, xp).force_n;
-        const Eigen::Vector3d fm = contact_node(params_[i], friction, plane_at(xm), history, xm).force_n;
+        const Eigen::Vector3d fp = contact_node(params_[i], held_friction, plane_at(xp), held, xp, true).force_n;
+        const Eigen::Vector3d fm = contact_node(params_[i], held_friction, plane_at(xm), held, xm, true).force_n;
         r.stiffness_n_m.col(c) = -(fp - fm) / (2.0 * h);
       }
     }

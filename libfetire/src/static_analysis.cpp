@@ -272,14 +272,17 @@ bool LoadCaseRunner::solve(const PathState& from, const RoadPosition& to, const 
       return false;
     }
     const ContactEvaluation& ce = system.contact_evaluation();
-    if (ce.within_tolerances(contact_options_)) return true;
+    const double resolution = options_.newton.relative_residual_tolerance * system.force_scale() +
+                              options_.newton.absolute_residual_tolerance;
+    if (ce.within_tolerances(contact_options_, resolution)) return true;
     if (aug >= options_.contact.max_augmentations) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
                     "the contact is not within its tolerances after %d Uzawa updates: penetration %.3g mm "
                     "(tolerance %.3g mm), friction bound error %.3g N (tolerance %.3g N)",
                     aug, 1e3 * ce.max_penetration_m, 1e3 * contact_options_.penetration_tolerance_m,
-                    ce.max_friction_bound_error_n, contact_options_.friction_bound_tolerance * ce.max_normal_force_n);
+                    ce.max_friction_bound_error_n,
+                    std::max(contact_options_.friction_bound_tolerance * ce.max_normal_force_n, resolution));
       message = buf;
       return false;
     }

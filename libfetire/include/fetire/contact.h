@@ -55,7 +55,10 @@
 // re-computed from the node's position at each evaluation (ftire::tangent_plane, three heights),
 // and its change with x, which (2) leaves out, matters where the plane's tilt changes over the
 // sampling width: there RoadContact takes the node's K by central differences of (1) with the
-// plane re-computed (six kernel calls per such node).
+// plane re-computed (six kernel calls per such node), holding the frozen bound at its capped
+// value and continuing F_n linearly past lift-off, so that the differences, like (2), leave out
+// dF_b/dF_n and do not straddle the lift-off kink (either made the tangent indefinite where tread
+// nodes touched down on a rounded cleat edge).
 #include <Eigen/Core>
 
 #include <string>
@@ -123,6 +126,10 @@ struct ContactFriction {
   /// dt [s] > 0: a static step counts as this much time, so the sliding speed entering
   /// mu_slide(v) is the slip of one step per dt.
   double pseudo_time_step_s = 1.0;
+  /// kFrozen: cap the bound at the current normal force, min(F_b, F_n) (see "Friction bound").
+  /// RoadContact's finite-difference tangent on tilted planes turns the cap off around a point,
+  /// with F_b set to the capped value there, so that it leaves out dF_b/dF_n as (2) does.
+  bool cap_bound = true;
 };
 
 /// Result of one contact node.
@@ -142,10 +149,12 @@ struct ContactNodeResult {
 };
 
 /// The contact kernel: force (1) and stiffness (2) of one node at x [m] against `plane`, from
-/// the history of the last converged step.
+/// the history of the last converged step. With `extended`, (1) is continued linearly past lift-off
+/// (F_n = lambda - k_n g also where that is <= 0, the node counted active): RoadContact's
+/// finite-difference tangent uses it so that its stencil does not straddle the lift-off kink.
 ContactNodeResult contact_node(const ContactNodeParams& params, const ContactFriction& friction,
                                const ContactPlane& plane, const ContactNodeHistory& previous,
-                               const Eigen::Vector3d& x);
+                               const Eigen::Vector3d& x, bool extended = false);
 
 /// Options of the road contact of a model.
 struct ContactOptions {
@@ -161,7 +170,8 @@ struct ContactOptions {
   /// Uzawa updates follow a converged solve while max(-g) > penetration_tolerance_m [m] > 0.
   double penetration_tolerance_m = 5e-5;
   /// ... and while a friction force is off by more than friction_bound_tolerance x (the largest
-  /// node normal force) [-] > 0 (FrictionBound::kFrozen).
+  /// node normal force) [-] > 0 (FrictionBound::kFrozen), or by more than the Newton residual
+  /// tolerance where that is larger (the static solver passes it to within_tolerances()).
   double friction_bound_tolerance = 1e-3;
   int max_augmentations = 12;  ///< Uzawa updates per step before giving up, >= 0
   FrictionModel friction = FrictionModel::kCoulomb;
@@ -190,9 +200,13 @@ struct ContactEvaluation {
   double max_normal_force_n = 0.0;  ///< max F_n over the nodes [N]
   double max_friction_bound_error_n = 0.0;  ///< max friction_bound_error_n over the nodes [N]
   /// True when the Uzawa loop may stop: penetration and friction bound within their tolerances.
-  bool within_tolerances(const ContactOptions& o) const {
+  /// The friction bound's tolerance is friction_bound_tolerance x the largest normal force, but
+  /// not below `resolution_n` [N] >= 0, the force the equilibrium itself is solved to (the
+  /// Newton residual tolerance): as the first nodes touch down the largest normal force is a
+  /// fraction of a newton, and a bound error below the residual tolerance is not resolved.
+  bool within_tolerances(const ContactOptions& o, double resolution_n = 0.0) const {
     return max_penetration_m <= o.penetration_tolerance_m &&
-           max_friction_bound_error_n <= o.friction_bound_tolerance * max_normal_force_n;
+           max_friction_bound_error_n <= std::max(o.friction_bound_tolerance * max_normal_force_n, resolution_n);
   }
 };
 
