@@ -112,8 +112,8 @@ std::vector<double> meridional_rows(const TireDesign& design, int n_mer) {
   // which carries the flexing under load) before the flat crown, and scaled sections get the
   // same rows. On the default 205/55 R16 at 25 rows this gives the side wall (39 deg of turn
   // in 28 mm) its second segment for the crown's third pair: F_z at the nominal deflection
-  // then lies 2.5 % above the mesh twice as fine instead of 3.0 %, the first eight mode
-  // families within 1.0 % instead of 1.9 %, on 15 % fewer DOF (docs/fetire-model.md,
+  // then changes by -2.34 % to the mesh twice as fine instead of -3.01 %, the first eight mode
+  // families by at most 1.0 % instead of 1.9 %, on 15 % fewer DOF (docs/fetire-model.md,
   // "Meridional discretization"). Any rho in 0.05 - 0.2 L gives those rows there.
   constexpr double kTurnWeight = 0.1;
   for (bool with_tread_edge : {true, false}) {
