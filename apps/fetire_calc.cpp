@@ -1047,8 +1047,7 @@ int main(int argc, char** argv) {
       "cleat-longitudinal, camber-flat, camber-cleat (need --camber), lateral, longitudinal, torsion. The cleat\n"
       "cases take --cleat SPEC (default \"20x10\", 20 mm wide, 10 mm high; see docs/roads.md). A cleat whose top lies\n"
       "between two rows of tread nodes, which then touch down on its edges (a half cylinder, a steep trapezoid), may\n"
-      "end in exit 3: shift it\n"
-      "(\":x=3mm\") or refine the mesh (--n-circ); docs/fetire-static.md, \"Cleat edges\".\n"
+      "end in exit 3: shift it (\":x=3mm\") or refine the mesh (--n-circ); docs/fetire-static.md, \"Cleat edges\".\n"
       "Table per step: deflection, forces of the road on the tire and moments about the wheel centre (C-axis:\n"
       "x forward, y left, z up), road travel, contact area, footprint length and width, peak contact pressure.\n"
       "Sample run: fetire-calc static designs/205_55R16/design.yaml --case flat --deflection \"20 mm\" --json s.json");
