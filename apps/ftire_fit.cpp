@@ -7,7 +7,6 @@
 #include <iostream>
 #include <map>
 
-
 #include "app.h"
 #include "ftire/atomic_file.h"
 #include "ftire/csv.h"

@@ -59,13 +59,15 @@ ftire::Friction friction_table(double mu_adh, std::vector<double> v, std::vector
 
 // K = -df/dx by central differences of the kernel's force (same history, the trial state)
 Eigen::Matrix3d fd_stiffness(const ContactNodeParams& par, const ContactFriction& fr, const ContactPlane& pl,
-                             const ContactNodeHistory& h, const Eigen::Vector3d& x, double step) {
+                             const ContactNodeHistory& h, const Eigen::Vector3d& x, double step,
+                             bool extended = false) {
   Eigen::Matrix3d k;
   for (int c = 0; c < 3; ++c) {
     Eigen::Vector3d xp = x, xm = x;
     xp(c) += step;
     xm(c) -= step;
-    k.col(c) = -(contact_node(par, fr, pl, h, xp).force_n - contact_node(par, fr, pl, h, xm).force_n) / (2.0 * step);
+    k.col(c) = -(contact_node(par, fr, pl, h, xp, extended).force_n - contact_node(par, fr, pl, h, xm, extended).force_n) /
+               (2.0 * step);
   }
   return k;
 }
@@ -210,16 +212,8 @@ TEST(ContactKernel, TheHeldAndExtendedKernelDifferencesToTheAnalyticTangent) {
     ASSERT_TRUE(r.active && r.sliding) << gap;
     ContactNodeHistory hh = h;
     hh.friction_bound_n = std::min(h.friction_bound_n, r.normal_force_n);
-    Eigen::Matrix3d k_held, k_plain;
-    for (int c = 0; c < 3; ++c) {
-      Eigen::Vector3d xp = x, xm = x;
-      xp(c) += h_fd;
-      xm(c) -= h_fd;
-      k_held.col(c) = -(contact_node(par, held, pl, hh, xp, true).force_n -
-                        contact_node(par, held, pl, hh, xm, true).force_n) / (2.0 * h_fd);
-      k_plain.col(c) = -(contact_node(par, fr, pl, h, xp).force_n - contact_node(par, fr, pl, h, xm).force_n) /
-                       (2.0 * h_fd);
-    }
+    const Eigen::Matrix3d k_held = fd_stiffness(par, held, pl, hh, x, h_fd, true);
+    const Eigen::Matrix3d k_plain = fd_stiffness(par, fr, pl, h, x, h_fd);
     EXPECT_LE((k_held - r.stiffness_n_m).norm(), 1e-6 * r.stiffness_n_m.norm())
         << gap << "\nanalytic\n" << r.stiffness_n_m << "\nheld and extended\n" << k_held;
     const Eigen::Matrix3d sym = 0.5 * (k_plain + k_plain.transpose());

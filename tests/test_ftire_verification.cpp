@@ -975,14 +975,26 @@ struct MaxwellRuns {
   double k10 = 0.0, k100 = 0.0, k10_without = 0.0, k100_without = 0.0;  // [N/m] rolling
   double eta10 = 0.0, eta100 = 0.0;
   double share = 0.0;  // k_m / (k_r + k_f + k_m)
+  std::vector<double> profile;  // the standing deflection profile (StaticStiffness::profile)
 };
 
-// tau_s > 0 replaces the fixture's relaxation time c_m / k_m (k_m kept) [s]
-MaxwellRuns compute_maxwell_runs(double tau_s) {
+// The rolling stiffnesses of the model `with` and its Maxwell element's engaged fractions over
+// the standing profile in `r` (static solves see the Maxwell elements relaxed, so the profile
+// and the static stiffnesses do not depend on their relaxation time)
+void roll_with_maxwell(const FTireModel& with, MaxwellRuns& r) {
+  const BeltParameters& p = with.belt().parameters();
+  const double tau = p.radial.maxwell_damping / p.radial.maxwell_stiffness;
+  const double step = with.belt().angle_step();
+  r.eta10 = maxwell_engaged_fraction(r.profile, step, 10.0 / 3.6 / 0.3083, tau);
+  r.eta100 = maxwell_engaged_fraction(r.profile, step, 100.0 / 3.6 / 0.3083, tau);
+  r.k10 = rolling_stiffness(with, 10.0);
+  r.k100 = rolling_stiffness(with, 100.0);
+}
+
+const MaxwellRuns& maxwell_runs() {
+  static const MaxwellRuns runs = [] {
     MaxwellRuns r;
-    const auto with = make_model([&](BeltParameters& b) {
-      if (tau_s > 0.0) b.radial.maxwell_damping = tau_s * b.radial.maxwell_stiffness;
-    });
+    const auto with = make_model();
     const auto without = make_model([](BeltParameters& b) {
       b.radial.maxwell_stiffness = 0.0;
       b.radial.maxwell_damping = 0.0;
@@ -997,20 +1009,13 @@ MaxwellRuns compute_maxwell_runs(double tau_s) {
               (p.radial.stiffness + p.radial.friction_stiffness + p.radial.maxwell_stiffness);
     const StaticStiffness s = static_stiffness(*with);
     r.k_static = s.k;
+    r.profile = s.profile;
     r.k_static_engaged = static_stiffness(*engaged).k;
-    const double tau = p.radial.maxwell_damping / p.radial.maxwell_stiffness;
-    const double step = with->belt().angle_step();
-    r.eta10 = maxwell_engaged_fraction(s.profile, step, 10.0 / 3.6 / 0.3083, tau);
-    r.eta100 = maxwell_engaged_fraction(s.profile, step, 100.0 / 3.6 / 0.3083, tau);
-    r.k10 = rolling_stiffness(*with, 10.0);
-    r.k100 = rolling_stiffness(*with, 100.0);
+    roll_with_maxwell(*with, r);
     r.k10_without = rolling_stiffness(*without, 10.0);
     r.k100_without = rolling_stiffness(*without, 100.0);
     return r;
-}
-
-const MaxwellRuns& maxwell_runs() {
-  static const MaxwellRuns runs = compute_maxwell_runs(0.0);
+  }();
   return runs;
 }
 
@@ -1057,9 +1062,11 @@ TEST(FTireVerification, MaxwellStiffeningWhileRollingFollowsItsRelaxation) {
 // (eta100 - eta10) r_full, r_full the fully engaged share computed exactly by the static
 // solver, to 30 % as above (measured 2026-12-18: 0.562 r_full against the theory's 0.710, the
 // standing profile's first-order estimate running high as at 100 km/h in the test above).
-// About 3 s (four rolling and two static runs).
+// About 1.5 s (two rolling runs; the rest is the fixture's, shared with the test above).
 TEST(FTireVerification, RollingAt100IsStifferThanAt10ByTheEngagedMaxwellShare) {
-  const MaxwellRuns m = compute_maxwell_runs(0.015);
+  MaxwellRuns m = maxwell_runs();
+  roll_with_maxwell(*make_model([](BeltParameters& b) { b.radial.maxwell_damping = 0.015 * b.radial.maxwell_stiffness; }),
+                    m);
   const double r_full = m.k_static_engaged / m.k_static - 1.0;
   const double increase = (m.k100 / m.k100_without) / (m.k10 / m.k10_without) - 1.0;
   std::printf("[maxwell] tau 15 ms: eta(10) %.3f, eta(100) %.3f; r_full %.4f; K(100)/K(10) - 1 = %.5f, its "
