@@ -98,6 +98,39 @@ TEST(FitPlan, TablesAreFactorsAndStartsDefaultToTheFile) {
   EXPECT_DOUBLE_EQ(plan.step_s, 1e-3);
 }
 
+// A stage may compare its own window and its own settings per test (channels, weight, window);
+// absent, the plan's hold.
+TEST(FitPlan, AStageHasItsOwnWindowAndTestSettings) {
+  const fs::path d = fresh_dir("fit_plan_stage_settings");
+  const std::string p = write(d, "plan.yaml",
+                              "fit_plan: 1\nwindow: {from: -20 ms, to: 110 ms}\nstages:\n"
+                              "  - name: a\n    parameters:\n      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz]}\n"
+                              "  - name: b\n    window: {from: 15 ms, to: 100 ms}\n"
+                              "    tests: {v40.tdx: {weight: 2, channels: [fz], window: {from: 0 ms, to: 50 ms}}}\n"
+                              "    parameters:\n      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz]}\n");
+  const ftire::TireDataFile base = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  const ftire::FitPlan plan = ftire::load_fit_plan(p, base.basic);
+  ASSERT_EQ(plan.stages.size(), 2u);
+  EXPECT_FALSE(plan.stages[0].window.has_value());
+  EXPECT_TRUE(plan.stages[0].tests.empty());
+  ASSERT_TRUE(plan.stages[1].window.has_value());
+  EXPECT_DOUBLE_EQ(plan.stages[1].window->from_s, 0.015);
+  EXPECT_DOUBLE_EQ(plan.stages[1].window->to_s, 0.100);
+  ASSERT_EQ(plan.stages[1].tests.size(), 1u);
+  const ftire::FitTestSettings& t = plan.stages[1].tests[0];
+  EXPECT_EQ(t.file, "v40.tdx");
+  EXPECT_DOUBLE_EQ(t.weight, 2.0);
+  ASSERT_TRUE(t.channels.has_value());
+  ASSERT_EQ(t.channels->size(), 1u);
+  EXPECT_EQ((*t.channels)[0].quantity, ftire::Load::kFz);
+  ASSERT_TRUE(t.window.has_value());
+  EXPECT_DOUBLE_EQ(t.window->to_s, 0.050);
+  // an unknown key in a stage's test entry is located
+  expect_plan_error("fit_plan: 1\nstages:\n  - tests: {v40.tdx: {wieght: 2}}\n    parameters:\n      - {key: '" + kRot +
+                        "', bounds: [30 Hz, 50 Hz]}\n",
+                    "wieght", 3);
+}
+
 // The preprocessing tolerance of the truth and of the recovery fit's candidates. The plan's
 // default (8e-3) is made for data from another discretization, whose static targets the fit's
 // model cannot meet below about 0.5 %; here the data come from the fit's own discretization and
@@ -289,6 +322,33 @@ TEST(Fit, AnItemPushedAgainstItsBoundIsFlagged) {
   bool flagged = false;
   for (const std::string& f : s.flags) flagged = flagged || f.find("at bound") != std::string::npos;
   EXPECT_TRUE(flagged) << s.Report();
+}
+
+// The stage's settings are what its evaluations compare: its window must hold samples of every
+// test, its test entries must name a measurement and its channels must be measured.
+TEST(Fit, AStagesWindowAndTestSettingsAreWhatItCompares) {
+  const fs::path d = fresh_dir("fit_stage_settings");
+  auto meas = truth_tests(d);
+  const ftire::TireDataFile start = ftire::load_tire_data_file(kData + "fit_start.yaml");
+  const auto fails_with = [&](const std::string& stage_lines, const std::string& n1, const std::string& n2) {
+    const std::string p = write(d, "plan.yaml", "fit_plan: 1\nstages:\n  - max_evaluations: 1\n" + stage_lines +
+                                                    "    parameters:\n      - {key: '" + kRot +
+                                                    "', bounds: [35 Hz, 45 Hz]}\n");
+    const ftire::FitPlan plan = ftire::load_fit_plan(p, start.basic);
+    try {
+      ftire::run_fit(start, plan, meas, {});
+      ADD_FAILURE() << "no error for " << stage_lines;
+    } catch (const ftire::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(n1), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(n2), std::string::npos) << e.what();
+    }
+  };
+  // 0.4-0.5 s after the cleat: beyond the 0.1 s the tests last (the plan's window is fine)
+  fails_with("    window: {from: 400 ms, to: 500 ms}\n", "window", "at least 8 available samples");
+  fails_with("    tests: {v40.tdx: {window: {from: 400 ms, to: 500 ms}}}\n", "v40.tdx", "at least 8 available samples");
+  fails_with("    tests: {nope.tdx: {weight: 2}}\n", "stages[0].tests.nope.tdx", "no such measurement");
+  std::erase_if(meas[1].channels, [](const ftire::MeasuredChannel& c) { return c.quantity == ftire::Load::kFy; });
+  fails_with("    tests: {v40.tdx: {channels: [fz, fy]}}\n", "v40.tdx", "fy");
 }
 
 TEST(Fit, AMeasurementWithoutAComparedChannelIsAnInputError) {

@@ -49,29 +49,52 @@ struct Layout {
   int residuals = 0;
 };
 
-const FitTestSettings* settings_for(const FitPlan& plan, const CleatMeasurement& m) {
+const FitTestSettings* find_settings(const std::vector<FitTestSettings>& list, const CleatMeasurement& m) {
   const std::string name = file_name(m.path);
-  for (const FitTestSettings& s : plan.tests)
+  for (const FitTestSettings& s : list)
     if (s.file == name) return &s;
   return nullptr;
 }
 
-// The compared window of one test: its own, or the plan's.
-FitWindow window_for(const FitPlan& plan, const CleatMeasurement& m) {
-  const FitTestSettings* s = settings_for(plan, m);
-  return s && s->window ? *s->window : plan.window;
+// What one test compares in one stage (stage == nullptr: the plan alone, for the report).
+// Precedence: the stage's entry for the test, then the stage's channels or window, then the
+// plan's entry for the test, then the plan's channels or window.
+struct TestView {
+  double weight = 1.0;
+  const std::vector<FitChannel>* channels = nullptr;
+  FitWindow window;
+};
+TestView view_of(const FitPlan& plan, const FitStage* stage, const CleatMeasurement& m) {
+  const FitTestSettings* ts = stage ? find_settings(stage->tests, m) : nullptr;
+  const FitTestSettings* ps = find_settings(plan.tests, m);
+  TestView v;
+  v.weight = ts ? ts->weight : ps ? ps->weight : 1.0;
+  if (ts && ts->channels) v.channels = &*ts->channels;
+  else if (stage && stage->channels) v.channels = &*stage->channels;
+  else if (ps && ps->channels) v.channels = &*ps->channels;
+  else v.channels = &plan.channels;
+  if (ts && ts->window) v.window = *ts->window;
+  else if (stage && stage->window) v.window = *stage->window;
+  else if (ps && ps->window) v.window = *ps->window;
+  else v.window = plan.window;
+  return v;
 }
 
-Layout make_layout(const FitPlan& plan, const std::vector<CleatMeasurement>& meas,
-                   const std::optional<std::vector<FitChannel>>& stage_channels) {
+// The latest window end of a test over the plan and its stages: what the simulation must cover.
+double window_end(const FitPlan& plan, const CleatMeasurement& m) {
+  double to = view_of(plan, nullptr, m).window.to_s;
+  for (const FitStage& st : plan.stages) to = std::max(to, view_of(plan, &st, m).window.to_s);
+  return to;
+}
+
+Layout make_layout(const FitPlan& plan, const std::vector<CleatMeasurement>& meas, const FitStage* stage) {
   Layout L;
   for (std::size_t i = 0; i < meas.size(); ++i) {
     const CleatMeasurement& me = meas[i];
-    const FitTestSettings* s = settings_for(plan, me);
-    const double wt = s ? s->weight : 1.0;
-    const std::vector<FitChannel>& chans =
-        stage_channels ? *stage_channels : (s && s->channels ? *s->channels : plan.channels);
-    const FitWindow w = window_for(plan, me);
+    const TestView view = view_of(plan, stage, me);
+    const double wt = view.weight;
+    const std::vector<FitChannel>& chans = *view.channels;
+    const FitWindow& w = view.window;
     const double tc = me.cleat_time_s();
     for (const FitChannel& c : chans) {
       if (!(c.weight * wt > 0.0)) continue;
@@ -109,12 +132,17 @@ Layout make_layout(const FitPlan& plan, const std::vector<CleatMeasurement>& mea
       L.blocks.push_back(std::move(b));
     }
   }
-  for (const FitTestSettings& s : plan.tests) {
-    bool found = false;
-    for (const CleatMeasurement& m : meas) found = found || file_name(m.path) == s.file;
-    if (!found)
-      throw InputError({plan.path, 0, 0}, "tests." + s.file, "the file name of one of the measurements", "no such measurement");
-  }
+  const auto check = [&](const std::vector<FitTestSettings>& list, const std::string& prefix) {
+    for (const FitTestSettings& s : list) {
+      bool found = false;
+      for (const CleatMeasurement& m : meas) found = found || file_name(m.path) == s.file;
+      if (!found)
+        throw InputError({plan.path, 0, 0}, prefix + "tests." + s.file, "the file name of one of the measurements",
+                         "no such measurement");
+    }
+  };
+  check(plan.tests, "");
+  if (stage) check(stage->tests, "stages[" + std::to_string(stage - plan.stages.data()) + "].");
   return L;
 }
 
@@ -266,7 +294,7 @@ class Evaluator {
       // up to the test's window end (no later sample is compared), one step beyond for the
       // interpolation
       o.duration_s = std::min(meas_[j].time_s.back(),
-                              meas_[j].cleat_time_s() + window_for(plan_, meas_[j]).to_s) +
+                              meas_[j].cleat_time_s() + window_end(plan_, meas_[j])) +
                      plan_.step_s;
       o.simulation.max_rim_rotation_per_step = cands[i].discretization.max_rim_rotation_per_step;
       try {
@@ -727,7 +755,9 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
     initial_values.push_back(v);
   }
   // (tables are fitted as factors on the file's tables, which `current` keeps)
-  const Layout report_layout = make_layout(plan, meas, std::nullopt);
+  const Layout report_layout = make_layout(plan, meas, nullptr);
+  // every stage's comparison checked before anything is simulated (bad input: no work done)
+  for (const FitStage& st : plan.stages) make_layout(plan, meas, &st);
 
   // the initial evaluation (plan channels): cost and RMS before the fit
   std::vector<std::vector<BlockFit>> initial_fits(1);
@@ -780,7 +810,7 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
     for (const FitParameter& p : st.parameters) keys.push_back(p.key);
     // the stage's tables are applied by the stage problem on the file's tables: leave them out
     const TireData stage_base = data_with(current, values, keys);
-    const Layout layout = make_layout(plan, meas, st.channels);
+    const Layout layout = make_layout(plan, meas, &st);
     StageProblem prob(ev, layout, plan, st.parameters, stage_base, st.max_evaluations);
     std::vector<double> z_now;
     for (const FitParameter& p : st.parameters) z_now.push_back(StageProblem::to_z(p, values[index_of(p.key)]));

@@ -162,6 +162,24 @@ FitWindow parse_window(const YamlValue& v) {
   return w;
 }
 
+// tests: {FILE: {weight: W, channels: ..., window: ...}, ...}, by file name
+std::vector<FitTestSettings> parse_tests(const YamlValue& v) {
+  std::vector<FitTestSettings> out;
+  YamlMap tm(v);
+  for (const std::string& name : tm.keys()) {
+    YamlMap one(tm.required(name));
+    FitTestSettings s;
+    s.file = name;
+    s.weight = one.quantity_or("weight", Dimension::kDimensionless, 1.0, {0.0});
+    if (auto c = one.optional("channels")) s.channels = parse_channels(*c);
+    if (auto w = one.optional("window")) s.window = parse_window(*w);
+    one.finish();
+    out.push_back(std::move(s));
+  }
+  tm.finish();
+  return out;
+}
+
 }  // namespace
 
 FitPlan load_fit_plan(const std::string& path, const TireData& base) {
@@ -196,20 +214,7 @@ FitPlan load_fit_plan(const std::string& path, const TireData& base) {
   if (auto v = root.optional("seed")) plan.seed = static_cast<unsigned long>(v->number({0.0, 4294967295.0}));
   if (auto v = root.optional("channels")) plan.channels = parse_channels(*v);
   if (auto v = root.optional("window")) plan.window = parse_window(*v);
-  if (auto tests = root.optional("tests")) {
-    YamlMap tm(*tests);
-    for (const std::string& name : tm.keys()) {
-      YamlMap one(tm.required(name));
-      FitTestSettings s;
-      s.file = name;
-      s.weight = one.quantity_or("weight", Dimension::kDimensionless, 1.0, {0.0});
-      if (auto c = one.optional("channels")) s.channels = parse_channels(*c);
-      if (auto w = one.optional("window")) s.window = parse_window(*w);
-      one.finish();
-      plan.tests.push_back(std::move(s));
-    }
-    tm.finish();
-  }
+  if (auto tests = root.optional("tests")) plan.tests = parse_tests(*tests);
   const YamlValue stages = root.required("stages");
   if (!stages.is_sequence() || stages.items().empty())
     throw InputError(stages.where(), stages.key_path(), "a list of stages", stages.describe());
@@ -221,6 +226,8 @@ FitPlan load_fit_plan(const std::string& path, const TireData& base) {
     if (auto v = sm.optional("max_evaluations")) st.max_evaluations = static_cast<int>(v->number({1, 1e6}));
     if (auto v = sm.optional("multi_start")) st.multi_start = static_cast<int>(v->number({1, 100}));
     if (auto c = sm.optional("channels")) st.channels = parse_channels(*c);
+    if (auto w = sm.optional("window")) st.window = parse_window(*w);
+    if (auto t = sm.optional("tests")) st.tests = parse_tests(*t);
     const YamlValue params = sm.required("parameters");
     if (!params.is_sequence() || params.items().empty())
       throw InputError(params.where(), params.key_path(), "a list of parameters", params.describe());

@@ -82,6 +82,9 @@ struct FitStage {
   int max_evaluations = 200;  ///< objective evaluations (a Jacobian counts as its columns)
   int multi_start = 1;        ///< starts: the current values, then seeded random points
   std::optional<std::vector<FitChannel>> channels;  ///< absent: the plan's
+  std::optional<FitWindow> window;                  ///< absent: the plan's (or the test's)
+  /// this stage's settings per test; an entry replaces the plan's entry for that test
+  std::vector<FitTestSettings> tests;
 };
 
 enum class FitNuisance { kNone, kOffset, kOffsetDrift };
