@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -585,6 +586,18 @@ TEST(PreprocessFile, HandSetInternalDataIsKeptUnlessForced) {
   EXPECT_FALSE(r.summary.has_value());
   EXPECT_EQ(read_text_file(path), before);
   std::filesystem::remove_all(dir);
+}
+
+// A fitted target the model could not evaluate (a static path that failed: NaN) is not met, and
+// neither is a validation figure's NaN a failure: only fitted targets count.
+TEST(Preprocess, AFittedTargetThatCouldNotBeEvaluatedIsNotMet) {
+  PreprocessSummary s;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.targets.push_back({"static[0].flat.fz[0]", "N", 1000.0, 1001.0, 0.001, true, 0.01, ""});
+  s.targets.push_back({"static[0].lateral_stiffness", "N/m", 1e5, nan, nan, false, 0.0, "not computed"});
+  EXPECT_DOUBLE_EQ(s.worst_target_ratio(), 0.1);
+  s.targets.push_back({"static[0].camber_flat.fz[1]", "N", 3000.0, nan, nan, true, 0.01, "failed"});
+  EXPECT_TRUE(std::isinf(s.worst_target_ratio()));
 }
 
 }  // namespace

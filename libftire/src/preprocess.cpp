@@ -670,9 +670,13 @@ std::string PreprocessOptions::Validate() const {
 }
 
 double PreprocessSummary::worst_target_ratio() const {
+  // a fitted target the model could not evaluate (NaN) is not met: std::max would drop the NaN
   double w = 0.0;
   for (const PreprocessTarget& t : targets)
-    if (t.fitted && t.tolerance > 0.0) w = std::max(w, std::abs(t.relative_error) / t.tolerance);
+    if (t.fitted && t.tolerance > 0.0) {
+      if (!std::isfinite(t.relative_error)) return std::numeric_limits<double>::infinity();
+      w = std::max(w, std::abs(t.relative_error) / t.tolerance);
+    }
   return w;
 }
 
