@@ -347,6 +347,7 @@ TEST(Fit, AStagesWindowAndTestSettingsAreWhatItCompares) {
   fails_with("    window: {from: 400 ms, to: 500 ms}\n", "window", "at least 8 available samples");
   fails_with("    tests: {v40.tdx: {window: {from: 400 ms, to: 500 ms}}}\n", "v40.tdx", "at least 8 available samples");
   fails_with("    tests: {nope.tdx: {weight: 2}}\n", "stages[0].tests.nope.tdx", "no such measurement");
+  fails_with("    tests: {v20.tdx: {weight: 0}, v40.tdx: {weight: 0}}\n", "stages[0].tests", "weight > 0");
   std::erase_if(meas[1].channels, [](const ftire::MeasuredChannel& c) { return c.quantity == ftire::Load::kFy; });
   fails_with("    tests: {v40.tdx: {channels: [fz, fy]}}\n", "v40.tdx", "fy");
 }

@@ -141,8 +141,11 @@ Layout make_layout(const FitPlan& plan, const std::vector<CleatMeasurement>& mea
                          "no such measurement");
     }
   };
+  const std::string where = stage ? "stages[" + std::to_string(stage - plan.stages.data()) + "]." : "";
   check(plan.tests, "");
-  if (stage) check(stage->tests, "stages[" + std::to_string(stage - plan.stages.data()) + "].");
+  if (stage) check(stage->tests, where);
+  if (L.blocks.empty())
+    throw InputError({plan.path, 0, 0}, where + "tests", "at least one test channel with a weight > 0", "none");
   return L;
 }
 
