@@ -600,5 +600,33 @@ TEST(Preprocess, AFittedTargetThatCouldNotBeEvaluatedIsNotMet) {
   EXPECT_TRUE(std::isinf(s.worst_target_ratio()));
 }
 
+// The report evaluates every curve along one loading path; a path that fails beyond the fitted
+// point must not take that point with it. The case: the second synthetic fit truth of
+// docs/ftire-fit.md (the shipped start data with the in-plane frequencies x 0.92 / x 1.08 and
+// damping ratios x 0.75 / x 1.30, at 150 segments and 1 mm), whose transversal cleat path stalled
+// at its last point (25 mm) in the report, so that the fitted point at 15 mm read NaN and the
+// converged solve was rejected.
+TEST(Preprocess, AValidationPointWhosePathFailsLeavesTheFittedPointsBeforeIt) {
+  TireDataFile f = load_tire_data_file(std::string(FTIRE_SOURCE_DIR) + "/designs/205_55R16/measurements/start.yaml");
+  f.preprocessed.reset();
+  auto& modes = f.basic.modal[0].modes;
+  modes[0].frequency *= 0.92;  // in_plane_rotation
+  modes[0].damping_ratio *= 0.75;
+  modes[1].frequency *= 1.08;  // in_plane_translation
+  modes[1].damping_ratio *= 1.30;
+  f.basic.discretization.belt_segments = 150;
+  f.basic.discretization.contact_spacing = 0.001;
+  f.basic_sha256 = tire_data_hash(format_basic_data(f.basic));
+  PreprocessOptions o;  // validate: the whole curves
+  const PreprocessSummary s = preprocess_tire_data(f, "set2", o);
+  EXPECT_TRUE(s.ok()) << s.FullReport();
+  for (const PreprocessTarget& t : s.targets) {
+    if (t.fitted) EXPECT_TRUE(std::isfinite(t.achieved)) << t.key << ": " << t.note;
+    // a point that could not be computed says why
+    if (!std::isfinite(t.achieved) && t.key.find(".fz[") != std::string::npos)
+      EXPECT_NE(t.note.find("not computed"), std::string::npos) << t.key << ": " << t.note;
+  }
+}
+
 }  // namespace
 }  // namespace ftire

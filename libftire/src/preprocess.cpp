@@ -225,10 +225,12 @@ std::vector<double> loading_path(const std::vector<double>& d, int upto, double 
   return path;
 }
 
-// F_z at the data points 0..upto of a run, or nullopt with `failure` set.
+// F_z at the curve's points 0..upto along one loading path; on failure nullopt, with the points
+// reached before it in `reached` (the path's prefix is the same whatever upto is).
 std::optional<std::vector<double>> run_static(const FTireModel& model, const StaticRun& run,
                                               double pressure, int upto, double max_step,
-                                              std::string& failure, FTireStaticWorkspace* workspace = nullptr) {
+                                              std::string& failure, FTireStaticWorkspace* workspace = nullptr,
+                                              std::vector<double>* reached = nullptr) {
   FTireStaticCaseOptions o;
   o.workspace = workspace;
   o.load_case = run.load_case;
@@ -241,12 +243,14 @@ std::optional<std::vector<double>> run_static(const FTireModel& model, const Sta
   std::vector<int> marks;
   o.deflection_path = loading_path(run.curve->deflection, upto, max_step, marks);
   const FTireStaticCaseSummary s = ftire_static_load_case(model, o);
+  std::vector<double> fz;
+  for (int m : marks)
+    if (static_cast<std::size_t>(m) < s.steps.size()) fz.push_back(s.steps[static_cast<std::size_t>(m)].force_n.z());
   if (!s.converged) {
     failure = run.key + ": " + s.message;
+    if (reached) *reached = std::move(fz);
     return std::nullopt;
   }
-  std::vector<double> fz;
-  for (int m : marks) fz.push_back(s.steps[static_cast<std::size_t>(m)].force_n.z());
   return fz;
 }
 
@@ -1197,21 +1201,26 @@ void assess(const TireDataFile& file, const std::string& label, const Setup& set
     for (const StaticRun& run : pp.runs) {
       const int upto = options.validate ? static_cast<int>(run.curve->fz.size()) - 1 : run.fit_upto;
       std::string failure;
-      const auto f = run_static(*model, run, pp.pressure, upto, options.max_static_step, failure);
+      std::vector<double> reached;
+      const auto full = run_static(*model, run, pp.pressure, upto, options.max_static_step, failure, nullptr, &reached);
+      // a path that fails beyond a point still has that point (a validation point past the
+      // fitted one must not take the fitted target with it)
+      const std::optional<std::vector<double>> f = full ? full : std::optional<std::vector<double>>(reached);
       for (int i = 0; i <= upto; ++i) {
+        const bool have = f && static_cast<std::size_t>(i) < f->size();
         bool is_fit = false;
         for (const FitTarget& t : pp.targets)
           if (!t.mode && t.run >= 0 && &pp.runs[static_cast<std::size_t>(t.run)] == &run && t.index == i) {
             is_fit = true;
-            add(fitted, t.key, "N", t.target, f ? (*f)[static_cast<std::size_t>(i)] : nan,
+            add(fitted, t.key, "N", t.target, have ? (*f)[static_cast<std::size_t>(i)] : nan,
                 kForceTolerance,
-                f ? t.note + ", fixes " + unknown_name(t.unknown) : "not computed: " + failure);
+                have ? t.note + ", fixes " + unknown_name(t.unknown) : "not computed: " + failure);
           }
         if (!is_fit)
           add(validation, run.key + ".fz[" + std::to_string(i) + "]", "N",
-              run.curve->fz[static_cast<std::size_t>(i)], f ? (*f)[static_cast<std::size_t>(i)] : nan,
-              0.0, f ? "at " + num(1e3 * run.curve->deflection[static_cast<std::size_t>(i)], 4) + " mm"
-                     : failure);
+              run.curve->fz[static_cast<std::size_t>(i)], have ? (*f)[static_cast<std::size_t>(i)] : nan,
+              0.0, have ? "at " + num(1e3 * run.curve->deflection[static_cast<std::size_t>(i)], 4) + " mm"
+                        : "not computed: " + failure);
       }
     }
     // the fitted rolling points (fit_rolling, reference pressure)
@@ -1577,6 +1586,9 @@ PreprocessSummary preprocess_tire_data(const TireDataFile& file, const std::stri
   summary.termination = summary.worst_target_ratio() <= 1.0 ? PreprocessTermination::kConverged
                                                              : PreprocessTermination::kNoConvergence;
   if (summary.ok()) summary.message.clear();
+  else if (summary.message.empty())
+    summary.message = "the solver met its tolerance, but the written internal data's own analyses miss "
+                      "these targets (a non-finite one could not be evaluated)";
   summary.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return summary;
 }
@@ -1682,7 +1694,8 @@ PreprocessFileResult preprocess_file(const std::string& path, const PreprocessOp
         m << "  " << t.key << ": target " << num(t.target) << " " << t.unit << ", achieved "
           << num(t.achieved) << " (" << std::showpos << std::setprecision(3)
           << 100.0 * t.relative_error << std::noshowpos << " %, tolerance "
-          << 100.0 * t.tolerance << " %)\n";
+          << 100.0 * t.tolerance << " %)" << (std::isfinite(t.achieved) || t.note.empty() ? "" : ": " + t.note)
+          << "\n";
     throw NumericalError(m.str());
   }
   const std::string text = read_text_file(path);
