@@ -281,8 +281,7 @@ bool LoadCaseRunner::solve(const PathState& from, const RoadPosition& to, const 
                     "the contact is not within its tolerances after %d Uzawa updates: penetration %.3g mm "
                     "(tolerance %.3g mm), friction bound error %.3g N (tolerance %.3g N)",
                     aug, 1e3 * ce.max_penetration_m, 1e3 * contact_options_.penetration_tolerance_m,
-                    ce.max_friction_bound_error_n,
-                    std::max(contact_options_.friction_bound_tolerance * ce.max_normal_force_n, resolution));
+                    ce.max_friction_bound_error_n, ce.friction_bound_tolerance_n(contact_options_, resolution));
       message = buf;
       return false;
     }

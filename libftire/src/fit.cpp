@@ -759,8 +759,9 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
   }
   // (tables are fitted as factors on the file's tables, which `current` keeps)
   const Layout report_layout = make_layout(plan, meas, nullptr);
-  // every stage's comparison checked before anything is simulated (bad input: no work done)
-  for (const FitStage& st : plan.stages) make_layout(plan, meas, &st);
+  // every stage's comparison, made (and so checked) before anything is simulated
+  std::vector<Layout> stage_layouts;
+  for (const FitStage& st : plan.stages) stage_layouts.push_back(make_layout(plan, meas, &st));
 
   // the initial evaluation (plan channels): cost and RMS before the fit
   std::vector<std::vector<BlockFit>> initial_fits(1);
@@ -813,7 +814,7 @@ FitSummary run_fit(const TireDataFile& base, const FitPlan& plan, const std::vec
     for (const FitParameter& p : st.parameters) keys.push_back(p.key);
     // the stage's tables are applied by the stage problem on the file's tables: leave them out
     const TireData stage_base = data_with(current, values, keys);
-    const Layout layout = make_layout(plan, meas, &st);
+    const Layout& layout = stage_layouts[si];
     StageProblem prob(ev, layout, plan, st.parameters, stage_base, st.max_evaluations);
     std::vector<double> z_now;
     for (const FitParameter& p : st.parameters) z_now.push_back(StageProblem::to_z(p, values[index_of(p.key)]));

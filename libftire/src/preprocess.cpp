@@ -1205,20 +1205,20 @@ void assess(const TireDataFile& file, const std::string& label, const Setup& set
       const auto full = run_static(*model, run, pp.pressure, upto, options.max_static_step, failure, nullptr, &reached);
       // a path that fails beyond a point still has that point (a validation point past the
       // fitted one must not take the fitted target with it)
-      const std::optional<std::vector<double>> f = full ? full : std::optional<std::vector<double>>(reached);
+      const std::vector<double>& f = full ? *full : reached;
       for (int i = 0; i <= upto; ++i) {
-        const bool have = f && static_cast<std::size_t>(i) < f->size();
+        const bool have = static_cast<std::size_t>(i) < f.size();
         bool is_fit = false;
         for (const FitTarget& t : pp.targets)
           if (!t.mode && t.run >= 0 && &pp.runs[static_cast<std::size_t>(t.run)] == &run && t.index == i) {
             is_fit = true;
-            add(fitted, t.key, "N", t.target, have ? (*f)[static_cast<std::size_t>(i)] : nan,
+            add(fitted, t.key, "N", t.target, have ? f[static_cast<std::size_t>(i)] : nan,
                 kForceTolerance,
                 have ? t.note + ", fixes " + unknown_name(t.unknown) : "not computed: " + failure);
           }
         if (!is_fit)
           add(validation, run.key + ".fz[" + std::to_string(i) + "]", "N",
-              run.curve->fz[static_cast<std::size_t>(i)], have ? (*f)[static_cast<std::size_t>(i)] : nan,
+              run.curve->fz[static_cast<std::size_t>(i)], have ? f[static_cast<std::size_t>(i)] : nan,
               0.0, have ? "at " + num(1e3 * run.curve->deflection[static_cast<std::size_t>(i)], 4) + " mm"
                         : "not computed: " + failure);
       }

@@ -206,7 +206,11 @@ struct ContactEvaluation {
   /// fraction of a newton, and a bound error below the residual tolerance is not resolved.
   bool within_tolerances(const ContactOptions& o, double resolution_n = 0.0) const {
     return max_penetration_m <= o.penetration_tolerance_m &&
-           max_friction_bound_error_n <= std::max(o.friction_bound_tolerance * max_normal_force_n, resolution_n);
+           max_friction_bound_error_n <= friction_bound_tolerance_n(o, resolution_n);
+  }
+  /// The friction-bound error within_tolerances() accepts [N].
+  double friction_bound_tolerance_n(const ContactOptions& o, double resolution_n = 0.0) const {
+    return std::max(o.friction_bound_tolerance * max_normal_force_n, resolution_n);
   }
 };
 
