@@ -472,6 +472,9 @@ std::vector<BadFile> bad_files() {
        "geometry.tread_width", "narrower than the section width", "'250 mm'"},
       {"rim_not_smaller_than_tire", edit("rim_diameter: 0.4064", "rim_diameter: 0.7"), 6,
        "geometry.rim_diameter", "below the overall diameter", "'0.7'"},
+      {"compression_progression_too_large",
+       edit("  net_to_gross: 0.7\n", "  net_to_gross: 0.7\n  compression_progression: 7\n"), 16,
+       "tread.compression_progression", "a number in [0, 5]", "'7'"},
       {"net_to_gross_zero", edit("net_to_gross: 0.7", "net_to_gross: 0"), 15, "tread.net_to_gross",
        "a number in (0, 1]", "'0'"},
       {"pressure_too_high", edit("2.5 bar", "250 bar"), 22, "operating.nominal_pressure",
@@ -527,6 +530,21 @@ TEST_P(TireDataBadFile, ReportsLineKeyPathAndWording) {
 
 INSTANTIATE_TEST_SUITE_P(Rules, TireDataBadFile, ::testing::ValuesIn(bad_files()),
                          [](const ::testing::TestParamInfo<BadFile>& info) { return info.param.name; });
+
+TEST(TireData, TheTreadColumnsProgressionIsOptionalAndWrittenWhereUsed) {
+  // absent: 0 (the linear column), not listed as defaulted, and not written, so that a file
+  // without it keeps its bytes and its hash through a read and a write
+  const TireData linear = parse_tire_data(kBase, "base").basic;
+  EXPECT_EQ(linear.tread.compression_progression, 0.0);
+  EXPECT_EQ(format_basic_data(linear).find("compression_progression"), std::string::npos);
+  const TireData p = parse_tire_data(
+      replace_once(kBase, "  net_to_gross: 0.7\n", "  net_to_gross: 0.7\n  compression_progression: 1.2\n"),
+      "progressive").basic;
+  EXPECT_EQ(p.tread.compression_progression, 1.2);
+  const std::string text = format_basic_data(p);
+  EXPECT_NE(text.find("  compression_progression: 1.2  # -\n"), std::string::npos);
+  EXPECT_EQ(parse_tire_data(text, "written").basic, p);
+}
 
 TEST(TireDataBadFile, BaseTextIsValid) {
   // the cases above differ from a valid file by exactly their one fault

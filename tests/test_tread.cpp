@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -139,9 +140,15 @@ struct Pressed {
   FlatRoad road;
   RimPose pose;
   Eigen::VectorXd q;
-  explicit Pressed(double mu)
-      : tread(belt, test_tread(4, 3), test_friction(mu)), road(-(0.3 + 0.012) + 0.004) {
+  // beta: TreadParameters::compression_progression (0: the linear column)
+  explicit Pressed(double mu, double beta = 0.0)
+      : tread(belt, with_progression(test_tread(4, 3), beta), test_friction(mu)),
+        road(-(0.3 + 0.012) + 0.004) {
     q = perturbed(belt, 0.0005, 3);
+  }
+  static TreadParameters with_progression(TreadParameters p, double beta) {
+    p.compression_progression = beta;
+    return p;
   }
 };
 
@@ -151,8 +158,11 @@ TEST(TreadContact, QuasiStaticTangentMatchesFiniteDifferences) {
   // contact, which the small FD step (1e-7 m) does not. Tolerance 1e-5: the contact Jacobian
   // leaves out the dependence of the road plane on where the point is; on a flat road that is
   // zero, so what remains is FD error.
-  for (double mu : {2.0, 0.05}) {  // all stick / many slide
-    Pressed s(mu);
+  // beta = 2: the progressive column (its tangent k_n (1 + 2 beta delta / t)), 4 mm into a
+  // 10.5 mm column, so the progressive part is 40 % of the linear one at the deepest element
+  for (auto [mu, beta] : {std::pair{2.0, 0.0}, std::pair{0.05, 0.0}, std::pair{2.0, 2.0},
+                          std::pair{0.05, 2.0}}) {  // all stick / many slide
+    Pressed s(mu, beta);
     ContactOptions co;
     co.time_step = INFINITY;
     ContactResult first;
@@ -177,7 +187,7 @@ TEST(TreadContact, QuasiStaticTangentMatchesFiniteDifferences) {
       return c.force;
     };
     const Eigen::MatrixXd fd = central_jacobian(f, q1, 1e-7);
-    EXPECT_LT(relative_error(Eigen::MatrixXd(r.stiffness), fd), 1e-5) << "mu " << mu;
+    EXPECT_LT(relative_error(Eigen::MatrixXd(r.stiffness), fd), 1e-5) << "mu " << mu << " beta " << beta;
   }
 }
 
@@ -195,8 +205,9 @@ Eigen::VectorXd roll(Pressed& s, unsigned seed) {
 
 TEST(TreadContact, DynamicTangentsMatchFiniteDifferences) {
   // With rates: d f / d q and d f / d q_dot at a rolling rim (omega about y), a moving rim and a
-  // belt velocity, sticking friction; step 1e-7 (positions) and 1e-5 (velocities).
-  Pressed s(2.0);
+  // belt velocity, sticking friction; step 1e-7 (positions) and 1e-5 (velocities). The column
+  // is progressive (beta = 2), which the linear one checks as a special case.
+  Pressed s(2.0, 2.0);
   const Eigen::VectorXd v = roll(s, 5);
   ContactOptions co;
   co.time_step = 1e-3;
@@ -306,6 +317,46 @@ TEST(TreadContact, NormalForceIsTheRubberColumnsCompression) {
   // the rubber area: strip * arc * net-to-gross per element
   const TreadElement& e0 = tread.elements()[0];
   EXPECT_NEAR(e0.area, (0.16 / 6) * (0.312 * 2 * kPi / 60 / 4) * 0.7, 1e-15);
+}
+
+TEST(TreadContact, AProgressiveColumnStiffensAsItIsSqueezed) {
+  // The column law F_n = k_n delta (1 + beta delta / t), t = cap base + groove depth, against
+  // the direct sum over the elements of the undeformed belt pressed 5 mm (as above); t from
+  // the test's tread data (2.5 + 8 mm), k_n as the linear column's. At the deepest element
+  // (delta = 5 mm) beta = 1.5 adds 71 % to the linear force.
+  const BeltModel belt(belt_test::uniform_ring(60));
+  TreadParameters tp = test_tread(6, 4);
+  tp.drop_y.clear();
+  tp.drop.clear();
+  tp.compression_progression = 1.5;
+  const double t = 0.0025 + 0.008;
+  const TreadModel tread(belt, tp, test_friction(1.0));
+  tp.compression_progression = 0.0;
+  const TreadModel linear(belt, tp, test_friction(1.0));
+  const double road_h = -(0.3 + 0.012) + 0.005;
+  const FlatRoad road(road_h);
+  ContactOptions co;
+  co.time_step = INFINITY;
+  const Eigen::VectorXd q = reference_state(belt).position;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  ContactResult r, rl;
+  evaluate_contact(belt, tread, road, 0.0, RimPose{}, q, zero, initial_tread_state(tread), co, r);
+  evaluate_contact(belt, linear, road, 0.0, RimPose{}, q, zero, initial_tread_state(linear), co, rl);
+  double expect = 0.0, expect_linear = 0.0;
+  for (const TreadElement& e : tread.elements()) {
+    const double theta = belt.node_angle(e.segment) + e.s * belt.angle_step();
+    const double delta = road_h - (0.3 + e.height) * std::cos(theta);
+    if (delta > 0.0) {
+      expect += e.normal_stiffness * delta * (1.0 + 1.5 * delta / t);
+      expect_linear += e.normal_stiffness * delta;
+    }
+  }
+  ASSERT_GT(r.elements_in_contact, 20);
+  EXPECT_EQ(r.elements_in_contact, rl.elements_in_contact);
+  EXPECT_NEAR(r.total_force.z(), expect, 1e-9 * expect);
+  EXPECT_NEAR(rl.total_force.z(), expect_linear, 1e-9 * expect_linear);
+  EXPECT_GT(expect, 1.2 * expect_linear);  // the progression is not lost in the noise
+  EXPECT_EQ(tread.elements()[0].normal_stiffness, linear.elements()[0].normal_stiffness);
 }
 
 TEST(TreadContact, CircularPullKeepsCoulombForceOppositeTheSlip) {

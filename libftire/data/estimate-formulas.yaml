@@ -139,6 +139,7 @@ items:
   tread.rubber_modulus: "base"
   tread.net_to_gross: "base"
   tread.rubber_loss_factor: "base"
+  tread.compression_progression: "base"
   operating.nominal_pressure: "p_t"
   operating.nominal_load: "Fn_t"
   # modal data: the sets' pressures follow the nominal pressure ratio; every mode is the belt

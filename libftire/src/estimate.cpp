@@ -569,6 +569,9 @@ TargetEstimate TargetEstimator::run() {
   tire_item("tread.rubber_modulus", t.tread.rubber_modulus);
   tire_item("tread.net_to_gross", t.tread.net_to_gross);
   tire_item("tread.rubber_loss_factor", t.tread.rubber_loss_factor);
+  // an optional item: a base without it (0, the linear column) does not have it
+  if (t.tread.compression_progression != 0.0)
+    tire_item("tread.compression_progression", t.tread.compression_progression);
   tire_item("operating.nominal_pressure", t.operating.nominal_pressure);
   tire_item("operating.nominal_load", t.operating.nominal_load);
 

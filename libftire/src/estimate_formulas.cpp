@@ -381,6 +381,8 @@ const std::vector<EstimateItemInfo>& estimate_items() {
         {"tread.rubber_modulus", Dim::kPressure, S::kPositive, {}, "tread rubber modulus"},
         {"tread.net_to_gross", Dim::kDimensionless, S::kPositive, {}, "net-to-gross ratio"},
         {"tread.rubber_loss_factor", Dim::kDimensionless, S::kNonNegative, {}, "tread rubber loss factor"},
+        {"tread.compression_progression", Dim::kDimensionless, S::kNonNegative, {},
+         "progression of the tread rubber column in compression"},
         {"operating.nominal_pressure", Dim::kPressure, S::kNonNegative, {}, "nominal pressure"},
         {"operating.nominal_load", Dim::kForce, S::kPositive, {}, "nominal load"},
         {"modal.pressure", Dim::kPressure, S::kNonNegative, {}, "pressure of a modal data set"},

@@ -46,6 +46,8 @@ std::vector<BasicDataItem> basic_data_items(TireData& d) {
   scalar("tread.rubber_modulus", &d.tread.rubber_modulus, Dimension::kPressure);
   scalar("tread.net_to_gross", &d.tread.net_to_gross, Dimension::kDimensionless);
   scalar("tread.rubber_loss_factor", &d.tread.rubber_loss_factor, Dimension::kDimensionless);
+  scalar("tread.compression_progression", &d.tread.compression_progression,
+         Dimension::kDimensionless);
   if (auto* mu = std::get_if<double>(&d.friction.adhesion))
     scalar("friction.adhesion", mu, Dimension::kDimensionless);
   else

@@ -291,6 +291,8 @@ void check_basic(const TireData& t, const Checker& c) {
           Range{0.0, 1.0, true, false});
   c.range("tread.rubber_loss_factor", t.tread.rubber_loss_factor, Dim::kDimensionless,
           Range::closed(0.0, 2.0));
+  c.range("tread.compression_progression", t.tread.compression_progression, Dim::kDimensionless,
+          Range::closed(0.0, 5.0));
 
   // friction: coefficients positive and at most 5 (beyond that it is a typo, not rubber)
   const Range mu_range{0.0, 5.0, true, false};
@@ -593,7 +595,8 @@ Mass read_mass(Reader& r, const YamlValue& v, std::vector<std::string>& defaulte
 }
 
 Tread read_tread(Reader& r, const YamlValue& v, std::vector<std::string>& defaulted) {
-  YamlMap m = r.map(v, {"rubber_modulus", "net_to_gross", "rubber_loss_factor"});
+  YamlMap m = r.map(v, {"rubber_modulus", "net_to_gross", "rubber_loss_factor",
+                        "compression_progression"});
   Tread t;
   t.rubber_modulus = r.quantity(m.required("rubber_modulus"), Dim::kPressure);
   t.net_to_gross = r.quantity(m.required("net_to_gross"), Dim::kDimensionless);
@@ -601,6 +604,10 @@ Tread read_tread(Reader& r, const YamlValue& v, std::vector<std::string>& defaul
     t.rubber_loss_factor = r.quantity(*l, Dim::kDimensionless);
   else
     defaulted.push_back("tread.rubber_loss_factor");
+  // absent: the linear column of the files written before the item existed (not an assumption
+  // about the tire, so not listed as defaulted)
+  if (auto b = m.optional("compression_progression"))
+    t.compression_progression = r.quantity(*b, Dim::kDimensionless);
   return t;
 }
 

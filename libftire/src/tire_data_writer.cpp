@@ -182,6 +182,10 @@ std::string format_basic_data(const TireData& t) {
   e.number(in, "rubber_modulus", t.tread.rubber_modulus, Dimension::kPressure);
   e.number(in, "net_to_gross", t.tread.net_to_gross, Dimension::kDimensionless);
   e.number(in, "rubber_loss_factor", t.tread.rubber_loss_factor, Dimension::kDimensionless);
+  // written only where it is used, so files of the linear column keep their bytes (and hash)
+  if (t.tread.compression_progression != 0.0)
+    e.number(in, "compression_progression", t.tread.compression_progression,
+             Dimension::kDimensionless);
 
   e.open("", "friction");
   if (const auto* mu = std::get_if<double>(&t.friction.adhesion)) {

@@ -202,6 +202,8 @@ std::string TreadParameters::Validate() const {
   if (!(damping_frequency > 0.0 && std::isfinite(damping_frequency)))
     return "damping_frequency must be > 0";
   if (!(cap_base_height >= 0.0)) return "cap_base_height must be >= 0";
+  if (!(compression_progression >= 0.0 && compression_progression <= 5.0))
+    return "compression_progression must be in [0, 5]";
   if (depth.empty() || depth.size() != depth_y.size())
     return "depth needs as many lateral positions as depths (at least one)";
   for (std::size_t i = 0; i < depth.size(); ++i) {
@@ -232,6 +234,7 @@ TreadParameters tread_parameters_from(const TireDataFile& file, double belt_radi
   p.net_to_gross = d.tread.net_to_gross;
   p.loss_factor = d.tread.rubber_loss_factor;
   p.cap_base_height = d.geometry.cap_base_height;
+  p.compression_progression = d.tread.compression_progression;
   if (const auto* uniform = std::get_if<double>(&d.geometry.tread_depth)) {
     p.depth_y = {0.0};
     p.depth = {*uniform};
@@ -306,6 +309,7 @@ TreadModel::TreadModel(const BeltModel& belt, const TreadParameters& parameters,
         const double thickness = std::max(p.cap_base_height + depth, 1e-4);
         e.area = strip * arc * p.net_to_gross;
         e.normal_stiffness = p.rubber_modulus * e.area / thickness;
+        e.progression_per_m = p.compression_progression / thickness;
         e.shear_stiffness = e.normal_stiffness / 3.0;
         e.normal_damping = e.normal_stiffness * p.loss_factor / omega;
         e.shear_damping = e.shear_stiffness * p.loss_factor / omega;
@@ -561,14 +565,16 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
                                               : sample.surface_velocity_mps;
       const double penetration_rate = -nr.dot(xw_dot - vs);
       const double cn = quasi_static ? 0.0 : e.normal_damping;
-      double fn = e.normal_stiffness * penetration + cn * penetration_rate;
-      Eigen::RowVector3d dfn_dx = -e.normal_stiffness * nr.transpose();
+      // the rubber column, progressive in compression: F_s = k_n delta (1 + (beta / t) delta),
+      // dF_s/d delta = k_n (1 + 2 (beta / t) delta); plus the normal damper c_n delta_dot
+      const double spring = e.normal_stiffness * penetration * (1.0 + e.progression_per_m * penetration);
+      const double k_tangent = e.normal_stiffness * (1.0 + 2.0 * e.progression_per_m * penetration);
+      double fn = spring + cn * penetration_rate;
+      Eigen::RowVector3d dfn_dx = -k_tangent * nr.transpose();
       Eigen::RowVector3d dfn_dv = -cn * nr.transpose();
       if (fn <= 0.0) {  // separating faster than the rubber recovers: touching, no force
-        // the spring's energy k_n delta^2 / 2 falls while no force does work: a loss of the law
-        if (!quasi_static)
-          out.clipped_normal_power +=
-              e.normal_stiffness * penetration * std::max(0.0, -penetration_rate);
+        // the spring's energy int F_s d delta falls while no force does work: a loss of the law
+        if (!quasi_static) out.clipped_normal_power += spring * std::max(0.0, -penetration_rate);
         fn = 0.0;
         dfn_dx.setZero();
         dfn_dv.setZero();

@@ -65,6 +65,11 @@ struct Tread {
   double rubber_modulus = 0.0;     ///< [Pa] Young's modulus of the tread rubber
   double net_to_gross = 0.0;       ///< [-] rubber share of the footprint, in (0, 1]
   double rubber_loss_factor = 0.15;  ///< [-] loss factor tan(delta) of the tread rubber
+  /// beta [-] in [0, 5]: the rubber column stiffens as it is squeezed,
+  /// F_n = k_n delta (1 + beta delta / t) (t: cap base + groove depth); 0 (absent) = linear.
+  /// FETire's tread couplings use the same law (beta = 1, the neo-Hookean small-strain limit);
+  /// fetire-calc does not write it (docs/ftire-preprocessing.md, "Results").
+  double compression_progression = 0.0;
   bool operator==(const Tread&) const = default;
 };
 

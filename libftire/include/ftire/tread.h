@@ -61,6 +61,9 @@ struct TreadParameters {
   /// [Hz] > 0, frequency at which tan(delta) is turned into a viscous damper c = k tan(delta)/omega
   double damping_frequency = 100.0;
   double cap_base_height = 0.0;  ///< [m] >= 0, rubber under the grooves
+  /// beta [-] >= 0: F_n = k_n delta (1 + beta delta / t), t = cap base + groove depth (the
+  /// column's height); 0 = linear (TireData Tread::compression_progression)
+  double compression_progression = 0.0;
   /// Groove depth d(eta) [m] >= 0 across the tread: (y, depth) knots, piecewise linear,
   /// constant beyond the ends; one knot = uniform
   std::vector<double> depth_y, depth;
@@ -91,7 +94,9 @@ struct TreadElement {
   double s = 0.0;      ///< [-] circumferential fraction in [0, 1)
   double eta = 0.0;    ///< [m] lateral position (rim frame y), |eta| <= width / 2
   double height = 0.0;  ///< h(eta) [m] unloaded surface above the belt line
-  double normal_stiffness = 0.0;  ///< k_n [N/m] of the rubber column
+  double normal_stiffness = 0.0;  ///< k_n [N/m] of the rubber column at small compression
+  /// beta / t [1/m]: the column's progression, F_n = k_n delta (1 + (beta / t) delta)
+  double progression_per_m = 0.0;
   double normal_damping = 0.0;    ///< c_n [N s/m]
   double shear_stiffness = 0.0;   ///< k_t [N/m]
   double shear_damping = 0.0;     ///< c_t [N s/m] (raised per step where mu falls with speed)
