@@ -628,5 +628,27 @@ TEST(Preprocess, AValidationPointWhosePathFailsLeavesTheFittedPointsBeforeIt) {
   }
 }
 
+// Data outside what the ring model reproduces: the hand-set default tire's basic data
+// (docs/ftire-preprocessing.md, "Results": its camber curve only 3 % below the flat one, which no
+// flat-crowned ring meets). The solve fails (exit 3 in ftire-sim), and the message names the
+// unknowns that ran off towards 0 or infinity instead of leaving the reader to spot 1e-24 in a
+// list (measured: the friction share, EI and GJ by factors of 1e7-1e25).
+TEST(Preprocess, DataOutsideTheModelFamilyNamesTheUnknownsThatRanOff) {
+  TireDataFile f = load_tire_data_file(std::string(FTIRE_SOURCE_DIR) + "/designs/205_55R16/ftire.yaml");
+  f.preprocessed.reset();
+  PreprocessOptions o;
+  o.validate = false;
+  const PreprocessSummary s = preprocess_tire_data(f, "hand", o);
+  ASSERT_FALSE(s.ok());
+  const std::size_t went = s.message.find(" went towards 0 or infinity");
+  ASSERT_NE(went, std::string::npos) << s.message;
+  const std::size_t from = s.message.rfind("; ", went) + 2;
+  const std::string named = s.message.substr(from, went - from);
+  EXPECT_NE(named.find("torsion coupling GJ"), std::string::npos) << named;
+  EXPECT_NE(s.message.find("(start "), std::string::npos) << s.message;
+  // the radial progression is linear on the solver scale (it may be negative): never flagged
+  EXPECT_EQ(s.message.find("radial progression k2 / k_r went"), std::string::npos) << s.message;
+}
+
 }  // namespace
 }  // namespace ftire

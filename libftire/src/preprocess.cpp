@@ -1329,6 +1329,7 @@ PressureSolution solve_pressure(const Fixed& fixed, PressureProblem& pp, std::si
   const double keep = options.warm_start.empty() ? options.tolerance
                                                  : std::max(options.tolerance, options.warm_tolerance);
   const bool solve = !(start_ok && std::sqrt(r0n) <= keep);
+  const std::vector<double> z_start = z;
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, z.data());
   ceres::Solver::Options so;
@@ -1385,9 +1386,25 @@ PressureSolution solve_pressure(const Fixed& fixed, PressureProblem& pp, std::si
       if (!cs.message.empty()) msg << " with '" << cs.message << "'";
       if (!last_failure.empty()) msg << "; last failed evaluation: " << last_failure;
       // where it ended: an unknown run off towards a bound points at data outside the model family
+      // (those whose log, or the share's logit, moved by more than ln 1e4 are flagged: they went
+      // towards 0, 1 or infinity without meeting their target)
       msg << "; the static unknowns there:";
-      for (int k = 0; k < m; ++k)
+      std::vector<std::string> ran_off;
+      for (int k = 0; k < m; ++k) {
+        const std::size_t kk = static_cast<std::size_t>(k);
         msg << (k ? ", " : " ") << unknown_name(su[k]) << " " << num(x[static_cast<std::size_t>(su[k])], 4);
+        if (su[k] != kRadialProgression && std::abs(z[kk] - z_start[kk]) > std::log(1e4)) {
+          msg << " (start " << num(from_solver(su[k], z_start[kk]), 4) << ")";
+          ran_off.push_back(unknown_name(su[k]));
+        }
+      }
+      if (!ran_off.empty()) {
+        msg << "; ";
+        for (std::size_t k = 0; k < ran_off.size(); ++k) msg << (k ? ", " : "") << ran_off[k];
+        msg << " went towards 0 or infinity (a factor of 1e4 or more from the start) without "
+               "meeting the targets: the data lie outside what the ring model reproduces "
+               "(docs/ftire-preprocessing.md)";
+      }
       out.message = msg.str();
     }
   }
