@@ -61,7 +61,7 @@ struct TreadParameters {
   /// [Hz] > 0, frequency at which tan(delta) is turned into a viscous damper c = k tan(delta)/omega
   double damping_frequency = 100.0;
   double cap_base_height = 0.0;  ///< [m] >= 0, rubber under the grooves
-  /// beta [-] >= 0: F_n = k_n delta (1 + beta delta / t), t = cap base + groove depth (the
+  /// beta [-] in [0, 5]: F_n = k_n delta (1 + beta delta / t), t = cap base + groove depth (the
   /// column's height); 0 = linear (TireData Tread::compression_progression)
   double compression_progression = 0.0;
   /// Groove depth d(eta) [m] >= 0 across the tread: (y, depth) knots, piecewise linear,
