@@ -30,10 +30,12 @@ struct BeltIntegratorOptions {
   double spectral_radius = 1.0;  ///< rho_inf in [0, 1]: high-frequency amplification
   int max_iterations = 25;       ///< Newton iterations per step
   /// converged when |r|_inf <= residual_tolerance * (1 + |M a1|_inf + |f1|_inf + |f0|_inf)
-  /// [relative; the scale includes the large, balanced pre-tension and pressure forces]. 1e-9
-  /// leaves |r| of about 1e-6 N on the default tire: at the step matrix's mass term m / (beta h^2)
-  /// (1e6 N/m and more) a position error below 1e-12 m
-  double residual_tolerance = 1e-9;
+  /// [relative; the scale includes the large, balanced pre-tension and pressure forces]. 1e-6
+  /// leaves |r| of about 1e-3 N on the default tire: at the step matrix's mass term m / (beta h^2)
+  /// (1e6 N/m and more) a position error below 1e-9 m. Measured on the default tire over a
+  /// 20 mm cleat at 60 km/h against 1e-9: rim forces within 2e-5 N (3e-9 of their spread),
+  /// 9 % less time; 1e-5 moves them by 0.03 N (docs/PERFORMANCE.md)
+  double residual_tolerance = 1e-6;
   /// ...or when the Newton correction |dq|_inf <= position_tolerance [m, rad] after the
   /// residual has been evaluated at least once
   double position_tolerance = 1e-13;
