@@ -416,6 +416,31 @@ TEST(FTireVerification, CleatVerticalPeakDoesNotDependOnTheSubstepThreshold) {
   EXPECT_LT(std::abs(b.fz / a.fz - 1.0), 0.02);
 }
 
+TEST(FTireVerification, CleatForcesDoNotDependOnTheNewtonTolerance) {
+  // The integrator's default Newton tolerance (1e-6 relative, chosen for speed) against 1e-9 over
+  // the impact and 0.2 m of the decay: the rim forces must agree within 1e-3 N. Measured on the
+  // default tire at 60 km/h: 2e-5 N (1e-5 relative gave 0.03 N, which this bound would catch).
+  CleatTestOptions o = cleat_options(kPi / 180.0);
+  o.duration_s = (o.lead_in_m + 0.2) / o.speed;
+  const CleatTestResult a = run_cleat_test(default_model(), o);
+  o.simulation.integrator.residual_tolerance = 1e-9;
+  const CleatTestResult b = run_cleat_test(default_model(), o);
+  ASSERT_TRUE(a.converged) << a.message;
+  ASSERT_TRUE(b.converged) << b.message;
+  ASSERT_EQ(a.fz_n.size(), b.fz_n.size());
+  double dz = 0.0, dx = 0.0, fz_max = 0.0;
+  for (std::size_t i = 0; i < a.fz_n.size(); ++i) {
+    dz = std::max(dz, std::abs(a.fz_n[i] - b.fz_n[i]));
+    dx = std::max(dx, std::abs(a.fx_n[i] - b.fx_n[i]));
+    fz_max = std::max(fz_max, a.fz_n[i]);
+  }
+  std::printf("[newton] max |dFz| %.3g N, max |dFx| %.3g N (1e-6 against 1e-9), max Fz %.1f N\n",
+              dz, dx, fz_max);
+  EXPECT_GT(fz_max, 1.3 * kLoad);  // the cleat was hit
+  EXPECT_LT(dz, 1e-3);
+  EXPECT_LT(dx, 1e-3);
+}
+
 TEST(FTireVerification, CleatLongitudinalPeakDoesNotDependOnTheSubstepThreshold) {
   // Halving the 1 deg substep threshold must move max |Fx| over the cleat by less than 2 %
   // (measured 0.40 %). Until elements were anchored where they touch down (an element anchored
