@@ -39,12 +39,15 @@ std::string write(const fs::path& dir, const std::string& name, const std::strin
   return p;
 }
 
+// The plan text written as DIR/plan.yaml (a fresh folder) and read against the fit's start file.
+ftire::FitPlan load_plan_text(const std::string& dir, const std::string& plan_text) {
+  const std::string p = write(fresh_dir(dir), "plan.yaml", plan_text);
+  return ftire::load_fit_plan(p, ftire::load_tire_data_file(kData + "fit_start.yaml").basic);
+}
+
 void expect_plan_error(const std::string& plan_text, const std::string& needle, int line) {
-  const fs::path d = fresh_dir("fit_plan_errors");
-  const std::string p = write(d, "plan.yaml", plan_text);
-  const ftire::TireDataFile base = ftire::load_tire_data_file(kData + "fit_start.yaml");
   try {
-    ftire::load_fit_plan(p, base.basic);
+    load_plan_text("fit_plan_errors", plan_text);
     ADD_FAILURE() << "no error for " << needle;
   } catch (const ftire::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
@@ -77,14 +80,13 @@ TEST(FitPlan, BadPlansAreLocatedErrors) {
 
 // A table item is a factor on every entry; keys list what the file has.
 TEST(FitPlan, TablesAreFactorsAndStartsDefaultToTheFile) {
-  const fs::path d = fresh_dir("fit_plan_ok");
-  const std::string p = write(d, "plan.yaml",
-                              "fit_plan: 1\nsimulation: {belt_segments: 60, step: 1 ms}\nstages:\n"
-                              "  - name: s\n    optimizer: nlopt_bobyqa\n    multi_start: 2\n    parameters:\n"
-                              "      - {key: 'static[0].flat.fz', factor_bounds: [0.8, 1.2]}\n"
-                              "      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz], scaling: linear}\n");
+  const ftire::FitPlan plan =
+      load_plan_text("fit_plan_ok",
+                     "fit_plan: 1\nsimulation: {belt_segments: 60, step: 1 ms}\nstages:\n"
+                     "  - name: s\n    optimizer: nlopt_bobyqa\n    multi_start: 2\n    parameters:\n"
+                     "      - {key: 'static[0].flat.fz', factor_bounds: [0.8, 1.2]}\n"
+                     "      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz], scaling: linear}\n");
   const ftire::TireDataFile base = ftire::load_tire_data_file(kData + "fit_start.yaml");
-  const ftire::FitPlan plan = ftire::load_fit_plan(p, base.basic);
   ASSERT_EQ(plan.stages.size(), 1u);
   const auto& ps = plan.stages[0].parameters;
   ASSERT_EQ(ps.size(), 2u);
@@ -101,15 +103,13 @@ TEST(FitPlan, TablesAreFactorsAndStartsDefaultToTheFile) {
 // A stage may compare its own window and its own settings per test (channels, weight, window);
 // absent, the plan's hold.
 TEST(FitPlan, AStageHasItsOwnWindowAndTestSettings) {
-  const fs::path d = fresh_dir("fit_plan_stage_settings");
-  const std::string p = write(d, "plan.yaml",
-                              "fit_plan: 1\nwindow: {from: -20 ms, to: 110 ms}\nstages:\n"
-                              "  - name: a\n    parameters:\n      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz]}\n"
-                              "  - name: b\n    window: {from: 15 ms, to: 100 ms}\n"
-                              "    tests: {v40.tdx: {weight: 2, channels: [fz], window: {from: 0 ms, to: 50 ms}}}\n"
-                              "    parameters:\n      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz]}\n");
-  const ftire::TireDataFile base = ftire::load_tire_data_file(kData + "fit_start.yaml");
-  const ftire::FitPlan plan = ftire::load_fit_plan(p, base.basic);
+  const ftire::FitPlan plan = load_plan_text(
+      "fit_plan_stage_settings",
+      "fit_plan: 1\nwindow: {from: -20 ms, to: 110 ms}\nstages:\n"
+      "  - name: a\n    parameters:\n      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz]}\n"
+      "  - name: b\n    window: {from: 15 ms, to: 100 ms}\n"
+      "    tests: {v40.tdx: {weight: 2, channels: [fz], window: {from: 0 ms, to: 50 ms}}}\n"
+      "    parameters:\n      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz]}\n");
   ASSERT_EQ(plan.stages.size(), 2u);
   EXPECT_FALSE(plan.stages[0].window.has_value());
   EXPECT_TRUE(plan.stages[0].tests.empty());
