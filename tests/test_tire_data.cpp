@@ -483,6 +483,8 @@ std::vector<BadFile> bad_files() {
        "at position 8", "X"},
       {"belt_segments_out_of_range", kBase + "discretization:\n  belt_segments: 500\n", 25,
        "discretization.belt_segments", "an integer in [20, 400]", "'500'"},
+      {"contact_subpoints_out_of_range", kBase + "discretization:\n  contact_subpoints: 20\n", 25,
+       "discretization.contact_subpoints", "an integer in [1, 16]", "'20'"},
       {"placement_not_a_choice", kBase + "discretization:\n  contact_placement: randm\n", 25,
        "discretization.contact_placement", "one of parallel, random", "'randm'"},
       {"camber_too_large",
@@ -544,6 +546,20 @@ TEST(TireData, TheTreadColumnsProgressionIsOptionalAndWrittenWhereUsed) {
   const std::string text = format_basic_data(p);
   EXPECT_NE(text.find("  compression_progression: 1.2  # -\n"), std::string::npos);
   EXPECT_EQ(parse_tire_data(text, "written").basic, p);
+}
+
+TEST(TireData, ContactSubpointsAreOptionalAndWrittenWhereUsed) {
+  // absent: 1 (one point per contact element) and not written, so that a file without the key
+  // keeps its bytes and hash; set, it is written and read back
+  const TireData one = parse_tire_data(kBase, "base").basic;
+  EXPECT_EQ(one.discretization.contact_subpoints, 1);
+  EXPECT_EQ(format_basic_data(one).find("contact_subpoints"), std::string::npos);
+  const TireData eight =
+      parse_tire_data(kBase + "discretization:\n  contact_subpoints: 8\n", "eight").basic;
+  EXPECT_EQ(eight.discretization.contact_subpoints, 8);
+  const std::string text = format_basic_data(eight);
+  EXPECT_NE(text.find("  contact_subpoints: 8\n"), std::string::npos);
+  EXPECT_EQ(parse_tire_data(text, "written").basic, eight);
 }
 
 TEST(TireDataBadFile, BaseTextIsValid) {

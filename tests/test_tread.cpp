@@ -3,6 +3,7 @@
 // contact element against an analytic Coulomb pull.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <utility>
@@ -357,6 +358,150 @@ TEST(TreadContact, AProgressiveColumnStiffensAsItIsSqueezed) {
   EXPECT_NEAR(rl.total_force.z(), expect_linear, 1e-9 * expect_linear);
   EXPECT_GT(expect, 1.2 * expect_linear);  // the progression is not lost in the noise
   EXPECT_EQ(tread.elements()[0].normal_stiffness, linear.elements()[0].normal_stiffness);
+}
+
+// The undeformed belt (60 segments, 6 lines, 4 elements per segment) pressed 5 mm onto the
+// plateau of a wide cleat whose leading edge lies at x_edge inside the footprint; the ground
+// beside it is 50 mm lower (out of reach). The rim sits at the world origin plus lift.
+struct OnAnEdge {
+  static constexpr double kHeight = 0.05;
+  BeltModel belt{belt_test::uniform_ring(60)};
+  TreadModel tread;
+  CleatRoad road;
+  RimPose pose;
+  double plateau = -(0.3 + 0.012) + 0.005;  // [m] plateau height in the rim's frame
+  static TreadParameters params(int subpoints) {
+    TreadParameters p = test_tread(6, 4);
+    p.drop_y.clear();
+    p.drop.clear();
+    p.plane_spacing = 0.5 * 0.312 * 2 * kPi / 240;  // half the element spacing, as from a file
+    p.subpoints = subpoints;
+    return p;
+  }
+  static CleatSpec edge_at(double x_edge) {
+    CleatSpec c;
+    c.cleat.width = 1.0;
+    c.cleat.height = kHeight;
+    c.x_m = x_edge + 0.5;  // plateau for x >= x_edge
+    return c;
+  }
+  OnAnEdge(int subpoints, double x_edge)
+      : tread(belt, params(subpoints), test_friction(1.0)), road(edge_at(x_edge)) {
+    pose.position = Eigen::Vector3d(0.0, 0.0, kHeight - plateau);
+  }
+};
+
+TEST(TreadContact, AStripOverAnEdgeCarriesTheCoveredShareOfItsColumn) {
+  // Hand calculation: the tip of an element of the undeformed belt sits at x = -(R + h)
+  // sin(theta), z = (R + h) cos(theta) (rim frame; the bottom is theta = pi), its strip spans
+  // [x - L/2, x + L/2] at that height, so with subpoints its column carries
+  //   k_n max(0, plateau - z) clamp((x + L/2 - x_edge) / L, 0, 1),
+  // the share of the strip over the plateau, whatever the number of points (a step is found by
+  // bisection to 1e-13 m, so the tolerance is round-off). The point law instead carries an
+  // element's whole column or nothing: at 7 edge places across one element it misses the
+  // covered share by at least a fifth of a column somewhere, which shows what is tested.
+  const double length = OnAnEdge(8, 0.0).tread.elements()[0].length;
+  double point_law_miss = 0.0;
+  for (int i = 0; i < 7; ++i) {
+    const double x_edge = -0.011 + (i / 6.0) * length;
+    for (int subpoints : {8, 1}) {
+      OnAnEdge s(subpoints, x_edge);
+      const Eigen::VectorXd q = reference_state(s.belt).position;
+      ContactOptions co;
+      co.time_step = INFINITY;
+      ContactResult r;
+      evaluate_contact(s.belt, s.tread, s.road, 0.0, s.pose, q, Eigen::VectorXd::Zero(q.size()),
+                       initial_tread_state(s.tread), co, r);
+      double expect = 0.0, column = 0.0;
+      for (const TreadElement& e : s.tread.elements()) {
+        const double theta = s.belt.node_angle(e.segment) + e.s * s.belt.angle_step();
+        const double x = -(0.3 + e.height) * std::sin(theta);
+        const double delta = s.plateau - (0.3 + e.height) * std::cos(theta);
+        if (!(delta > 0.0)) continue;
+        const double share = std::clamp((x + 0.5 * e.length - x_edge) / e.length, 0.0, 1.0);
+        expect += e.normal_stiffness * delta * share;
+        column = std::max(column, e.normal_stiffness * delta);
+      }
+      ASSERT_GT(r.elements_in_contact, 10);
+      if (subpoints > 1) {
+        EXPECT_NEAR(r.total_force.z(), expect, 1e-9 * expect) << "edge at " << x_edge;
+        EXPECT_NEAR(r.total_force.x(), 0.0, 1e-9 * expect);  // the plateau's normal is vertical
+      } else {
+        point_law_miss = std::max(point_law_miss, std::abs(r.total_force.z() - expect) / column);
+      }
+    }
+  }
+  EXPECT_GT(point_law_miss, 0.2);
+}
+
+TEST(TreadContact, AStripsTangentsOverAnEdgeMatchFiniteDifferences) {
+  // The strip integral's tangents, including how the compressed length of a strip moves with
+  // the tip (a world-fixed step, a compression ending inside a strip), on the perturbed belt
+  // over the cleat edge, friction sticking (mu 2) and sliding (mu 0.05), quasi-static and
+  // with rates. The plateau's normal is vertical everywhere, so no left-out term (the force's
+  // direction) applies and the tolerance is the finite differences' (step 1e-7 m, 1e-5 m/s),
+  // as in the flat-road tests above. Without the step's length terms it misses by 0.17.
+  for (double mu : {2.0, 0.05}) {
+    OnAnEdge s(8, -0.0047);
+    TreadParameters p = OnAnEdge::params(8);
+    const TreadModel tread(s.belt, p, test_friction(mu));
+    const Eigen::VectorXd q = perturbed(s.belt, 0.0005, 3);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+    for (bool with_rates : {false, true}) {
+      ContactOptions co;
+      co.time_step = with_rates ? 1e-3 : INFINITY;
+      RimPose pose = s.pose;
+      Eigen::VectorXd v = zero;
+      if (with_rates) {
+        pose.angular_velocity = Eigen::Vector3d(0.0, 3.0, 0.0);
+        pose.velocity = Eigen::Vector3d(0.9, 0.0, 0.0);
+      }
+      ContactResult first, r;
+      evaluate_contact(s.belt, tread, s.road, 0.0, pose, q, v, initial_tread_state(tread), co,
+                       first);
+      ASSERT_GT(first.elements_in_contact, 10);
+      Eigen::VectorXd q1 = q;
+      for (int i = 0; i < s.belt.node_count(); ++i) q1(5 * i) += 0.0002;  // shear forwards
+      evaluate_contact(s.belt, tread, s.road, 1e-3, pose, q1, v, first.state, co, r);
+      const auto force = [&](const Eigen::VectorXd& at_q, const Eigen::VectorXd& at_v) {
+        ContactResult c;
+        ContactOptions o = co;
+        o.with_jacobians = false;
+        evaluate_contact(s.belt, tread, s.road, 1e-3, pose, at_q, at_v, first.state, o, c);
+        return c.force;
+      };
+      const Eigen::MatrixXd fd_q =
+          central_jacobian([&](const Eigen::VectorXd& x) { return force(x, v); }, q1, 1e-7);
+      EXPECT_LT(relative_error(Eigen::MatrixXd(r.stiffness), fd_q), 1e-5)
+          << "mu " << mu << (with_rates ? " with rates" : " quasi-static");
+      if (with_rates) {
+        const Eigen::MatrixXd fd_v =
+            central_jacobian([&](const Eigen::VectorXd& x) { return force(q1, x); }, v, 1e-5);
+        EXPECT_LT(relative_error(Eigen::MatrixXd(r.damping), fd_v), 1e-6) << "mu " << mu;
+      }
+    }
+  }
+}
+
+TEST(TreadContact, SubpointsChangeNothingOnAFlatRoad) {
+  // The strip integral is used only where the road is not planar under an element; on a flat
+  // road the contact is the point law's to the bit.
+  Pressed a(1.0);
+  TreadParameters p = Pressed::with_progression(test_tread(4, 3), 0.0);
+  p.subpoints = 8;
+  const TreadModel tread8(a.belt, p, test_friction(1.0));
+  ContactOptions co;
+  co.time_step = 1e-3;
+  const Eigen::VectorXd v = roll(a, 7);
+  ContactResult r1, r8;
+  evaluate_contact(a.belt, a.tread, a.road, 0.0, a.pose, a.q, v, initial_tread_state(a.tread), co,
+                   r1);
+  evaluate_contact(a.belt, tread8, a.road, 0.0, a.pose, a.q, v, initial_tread_state(tread8), co,
+                   r8);
+  ASSERT_GT(r1.elements_in_contact, 10);
+  EXPECT_EQ(r1.elements_in_contact, r8.elements_in_contact);
+  EXPECT_EQ(r1.force, r8.force);
+  EXPECT_EQ(r1.contact_area, r8.contact_area);
 }
 
 TEST(TreadContact, CircularPullKeepsCoulombForceOppositeTheSlip) {

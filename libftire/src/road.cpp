@@ -26,6 +26,10 @@ double Road::max_height(double, double, double, double, double) const {
   return std::numeric_limits<double>::infinity();
 }
 
+double Road::min_height(double, double, double, double, double) const {
+  return -std::numeric_limits<double>::infinity();
+}
+
 RoadPlane tangent_plane(const Road& road, double x, double y, double t, double spacing_m) {
   assert(spacing_m > 0.0);
   const double s = spacing_m;
@@ -64,6 +68,8 @@ RoadSample FlatRoad::sample(double, double, double) const {
 double FlatRoad::height(double, double, double) const { return height_m_; }
 
 double FlatRoad::max_height(double, double, double, double, double) const { return height_m_; }
+
+double FlatRoad::min_height(double, double, double, double, double) const { return height_m_; }
 
 // --- cleat ---------------------------------------------------------------------------------
 
@@ -176,6 +182,8 @@ double CleatRoad::max_height(double x0, double x1, double y0, double y1, double)
   // bar this is exact; a finite one may reach fewer.
   return profile(std::clamp(0.0, u_lo, u_hi), nullptr, nullptr);
 }
+
+double CleatRoad::min_height(double, double, double, double, double) const { return 0.0; }
 
 // --- the SPEC parser -----------------------------------------------------------------------
 

@@ -36,6 +36,7 @@ constexpr double kMaxCamber = std::numbers::pi / 6.0;  // [rad] 30 deg
 // lengths and counts of the schema
 constexpr long kMinBeltSegments = 20, kMaxBeltSegments = 400;
 constexpr long kMinContactLines = 1, kMaxContactLines = 100;
+constexpr long kMaxContactSubpoints = 16;
 constexpr long kMaxSeed = 4294967295L;
 
 std::string join(const std::string& parent, const std::string& key) {
@@ -414,6 +415,7 @@ void check_basic(const TireData& t, const Checker& c) {
   c.range("discretization.contact_spacing", z.contact_spacing, Dim::kLength,
           Range{0.0, 0.1, true, false});
   c.count("discretization.random_seed", z.random_seed, 0, kMaxSeed);
+  c.count("discretization.contact_subpoints", z.contact_subpoints, 1, kMaxContactSubpoints);
   c.range("discretization.max_rim_rotation_per_step", z.max_rim_rotation_per_step, Dim::kAngle,
           Range{0.0, std::numbers::pi / 4.0, true, false});
 
@@ -755,7 +757,7 @@ Operating read_operating(Reader& r, const YamlValue& v) {
 
 Discretization read_discretization(Reader& r, const YamlValue& v) {
   YamlMap m = r.map(v, {"belt_segments", "contact_lines", "contact_spacing", "contact_placement",
-                        "random_seed", "max_rim_rotation_per_step"});
+                        "random_seed", "max_rim_rotation_per_step", "contact_subpoints"});
   Discretization z;
   // integers are bounded here already: they must fit their field
   if (auto x = m.optional("belt_segments"))
@@ -770,6 +772,8 @@ Discretization read_discretization(Reader& r, const YamlValue& v) {
   if (auto x = m.optional("random_seed")) z.random_seed = r.integer(*x, 0, kMaxSeed);
   if (auto x = m.optional("max_rim_rotation_per_step"))
     z.max_rim_rotation_per_step = r.quantity(*x, Dim::kAngle);
+  if (auto x = m.optional("contact_subpoints"))
+    z.contact_subpoints = static_cast<int>(r.integer(*x, 1, kMaxContactSubpoints));
   return z;
 }
 

@@ -232,6 +232,8 @@ std::string format_basic_data(const TireData& t) {
          z.contact_placement == ContactPlacement::kParallel ? "parallel" : "random");
   e.integer(in, "random_seed", z.random_seed);
   e.number(in, "max_rim_rotation_per_step", z.max_rim_rotation_per_step, Dimension::kAngle);
+  // written only where used, so that files without it keep their bytes and hash
+  if (z.contact_subpoints != 1) e.integer(in, "contact_subpoints", z.contact_subpoints);
 
   const Provenance& p = t.provenance;
   if (!p.empty()) {

@@ -15,6 +15,11 @@ namespace ftire {
 
 namespace {
 
+// [m] a second difference of the road heights across an element's strip above this is not
+// planar (steps, edges, kinks; a smooth road: h'' L^2 / 4, 1e-6 m for a 2 mm element on a road
+// curved at 1 m radius)
+constexpr double kStripRoughness = 1e-5;
+
 constexpr double kPi = 3.14159265358979323846;
 
 // Piecewise-linear table, constant beyond its ends (one knot: constant).
@@ -187,6 +192,136 @@ void add_expanded(const Station& st, const Reduced10& m, Local20& blk) {
     }
 }
 
+// The normal spring-damper of one element whose strip (length L along e_c, width W along e_l,
+// area A, centred on the tip X_w) lies over a road that is not planar there. The column's force
+// is the integral over the strip of the rubber's compression,
+//   F = (k_n / A) int_strip delta (1 + b delta) n dA + (c_n / A) int_compressed delta_dot n dA,
+//   delta = n_z (h(x, y) - z),  delta_dot = -n . (X_w_dot - v_road),
+// with the road's own height h and normal n at each point of the strip (its points move with
+// the tip: X = X_w + c e_c + l e_l, e_c and e_l from the rim's axle, so a cambered strip tilts
+// with the rim). Along the axis the road is rough in (`along_c`) the strip is cut into `m`
+// intervals, each integrated exactly as one of three pieces:
+//   a step between its ends (heights differing by more than kStripStep, a cleat edge): found by
+//     bisection (to 1e-13 m); each side keeps its end's compression d, over the length l up to the step;
+//   both ends compressed: delta linear between d_0 and d_1;
+//   one end compressed (d > 0 > d_-): delta linear, compressed over l = L_i d / (d - d_-).
+// With I_1 = int delta and I_2 = int delta^2 over a piece (l d, l d^2; l (d_0 + d_1) / 2,
+// l (d_0^2 + d_0 d_1 + d_1^2) / 3; l d / 2, l d^2 / 3) its force is
+//   (k_n / A) row (I_1 + b I_2) n + (c_n / A) row l delta_dot n,  row = W / rows (or L / rows),
+// across the axis the strip being `rows` lines (1, or m when both axes are rough). So the force
+// follows an edge that crosses the strip continuously, where one point per element changes it
+// by a whole element. Tangents with every point's plane held fixed (dd/dX_w = -n^T, as the
+// point law holds its plane), including how a piece's length moves: a world-fixed step moves by
+// -e_a^T dX_w in strip coordinates (dl = -+ e_a^T dX_w for the piece before / after it), a
+// compression that ends inside by dl = L_i (-d_- dd + d dd_-) / (d - d_-)^2. Left out: the
+// step's place across the axis (an oblique edge) and the change of the force's direction.
+struct StripNormal {
+  Eigen::Vector3d spring = Eigen::Vector3d::Zero();  // [N] world, the springs' sum
+  Eigen::Vector3d damper = Eigen::Vector3d::Zero();  // [N] world, the dampers' sum
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero();       // [N/m] d(spring + damper)/dX_w
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();       // [N s/m] d(damper)/dX_w_dot
+  double coverage = 0.0;       // [-] share of the strip that is compressed
+  double penetration = 0.0;    // [m] mean compression over that share
+  double damping_power = 0.0;  // [W] of the dampers
+};
+
+// [m] a height difference between neighbouring points of a strip above this is a step
+constexpr double kStripStep = 1e-4;
+
+StripNormal strip_normal(const Road& road, double t, const Eigen::Vector3d& xw,
+                         const Eigen::Vector3d& rel_velocity, const Eigen::Vector3d& e_c,
+                         const Eigen::Vector3d& e_l, bool along_c, int m, int rows,
+                         const TreadElement& e, double cn) {
+  StripNormal r;
+  const Eigen::Vector3d& ea = along_c ? e_c : e_l;  // the integration axis
+  const Eigen::Vector3d& eb = along_c ? e_l : e_c;  // across it
+  const double half_a = 0.5 * (along_c ? e.length : e.width);
+  const double half_b = 0.5 * (along_c ? e.width : e.length);
+  // per unit length along the axis, one row's share of the column: k_n / (2 half_a rows)
+  const double per_length = 1.0 / (2.0 * half_a * rows);
+  const double kk = e.normal_stiffness * per_length, cc = cn * per_length;
+  const double b = e.progression_per_m;
+  struct Point {
+    double xi, h, delta;
+    Eigen::Vector3d n;
+  };
+  const auto point_at = [&](const Eigen::Vector3d& row, double xi) {
+    const Eigen::Vector3d x = row + xi * ea;
+    const RoadSample sm = road.sample(x.x(), x.y(), t);
+    return Point{xi, sm.height_m, sm.normal.z() * (sm.height_m - x.z()), sm.normal};
+  };
+  double covered = 0.0, depth_integral = 0.0;
+  // one piece: its integrals I_1, I_2 and compressed length l with their gradients in X_w
+  const auto add = [&](const Eigen::Vector3d& n, double len, const Eigen::RowVector3d& dlen,
+                       double i1, const Eigen::RowVector3d& di1, double i2,
+                       const Eigen::RowVector3d& di2) {
+    if (!(len > 0.0)) return;
+    covered += len * per_length;
+    depth_integral += i1 * per_length;
+    const double rate = -n.dot(rel_velocity);
+    r.spring += (kk * (i1 + b * i2)) * n;
+    r.damper += (cc * len * rate) * n;
+    r.k += n * (kk * (di1 + b * di2) + (cc * rate) * dlen);
+    r.c -= (cc * len) * (n * n.transpose());
+    r.damping_power += cc * len * rate * rate;
+  };
+  const Eigen::RowVector3d none = Eigen::RowVector3d::Zero();
+  const Eigen::RowVector3d ea_t = ea.transpose();
+  // a piece of constant compression d (gradient -n^T) over len (gradient dlen)
+  const auto add_flat = [&](const Point& p, double len, const Eigen::RowVector3d& dlen) {
+    if (!(p.delta > 0.0) || !(len > 0.0)) return;
+    const double d = p.delta;
+    const Eigen::RowVector3d dd = -p.n.transpose();
+    add(p.n, len, dlen, len * d, d * dlen + len * dd, len * d * d, d * d * dlen + 2.0 * len * d * dd);
+  };
+  for (int row = 0; row < rows; ++row) {
+    const double off = rows > 1 ? ((row + 0.5) / rows - 0.5) * 2.0 * half_b : 0.0;
+    const Eigen::Vector3d base = xw + off * eb;
+    Point p0 = point_at(base, -half_a);
+    for (int i = 1; i <= m; ++i) {
+      const Point p1 = point_at(base, -half_a + 2.0 * half_a * i / m);
+      const double len = p1.xi - p0.xi;
+      if (std::abs(p1.h - p0.h) > kStripStep) {
+        // a step between them: bisect on the height for where it is, to 1e-13 m (so that its
+        // place moves with the strip smoothly enough for the tangent's finite-difference test)
+        const double level = 0.5 * (p0.h + p1.h);
+        const bool rising = p1.h > p0.h;
+        double lo = p0.xi, hi = p1.xi;
+        for (int it = 0; it < 48 && hi - lo > 1e-13; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          const Eigen::Vector3d x = base + mid * ea;
+          const bool high = road.height(x.x(), x.y(), t) > level;
+          (high == rising ? hi : lo) = mid;
+        }
+        const double at = 0.5 * (lo + hi);
+        add_flat(p0, at - p0.xi, -ea_t);
+        add_flat(p1, p1.xi - at, ea_t);
+      } else if (p0.delta > 0.0 && p1.delta > 0.0) {
+        const double d0 = p0.delta, d1 = p1.delta;
+        const Eigen::RowVector3d g0 = -p0.n.transpose(), g1 = -p1.n.transpose();
+        add((p0.n + p1.n).normalized(), len, none, 0.5 * len * (d0 + d1), 0.5 * len * (g0 + g1),
+            len * (d0 * d0 + d0 * d1 + d1 * d1) / 3.0,
+            (len / 3.0) * ((2.0 * d0 + d1) * g0 + (d0 + 2.0 * d1) * g1));
+      } else if (p0.delta > 0.0 || p1.delta > 0.0) {
+        // compressed up to where delta, linear, reaches 0 inside
+        const Point& pp = p0.delta > 0.0 ? p0 : p1;
+        const Point& pm = p0.delta > 0.0 ? p1 : p0;
+        const double d = pp.delta, dm = pm.delta, span = d - dm;
+        const Eigen::RowVector3d gd = -pp.n.transpose(), gm = -pm.n.transpose();
+        const double l = len * d / span;
+        const Eigen::RowVector3d dl = (len / (span * span)) * (-dm * gd + d * gm);
+        // I_1 = l d / 2, I_2 = l d^2 / 3
+        add(pp.n, l, dl, 0.5 * l * d, 0.5 * (d * dl + l * gd), l * d * d / 3.0,
+            (d * d * dl + 2.0 * l * d * gd) / 3.0);
+      }
+      p0 = p1;
+    }
+  }
+  r.coverage = covered;
+  r.penetration = covered > 0.0 ? depth_integral / covered : 0.0;
+  return r;
+}
+
 }  // namespace
 
 std::string TreadParameters::Validate() const {
@@ -216,6 +351,7 @@ std::string TreadParameters::Validate() const {
   if (!(surface_height > 0.0 && std::isfinite(surface_height)))
     return "surface_height must be > 0 (the tread surface lies outside the belt line)";
   if (!(plane_spacing > 0.0)) return "plane_spacing must be > 0";
+  if (!(subpoints >= 1 && subpoints <= 16)) return "subpoints must be in [1, 16]";
   return {};
 }
 
@@ -249,6 +385,7 @@ TreadParameters tread_parameters_from(const TireDataFile& file, double belt_radi
   }
   p.surface_height = 0.5 * d.geometry.overall_diameter - belt_radius;
   p.plane_spacing = 0.5 * spacing;
+  p.subpoints = d.discretization.contact_subpoints;
   if (!(p.surface_height > 0.0)) {
     std::ostringstream f;
     f << 0.5 * d.geometry.overall_diameter << " m (belt_radius_m = " << belt_radius << " m)";
@@ -308,6 +445,8 @@ TreadModel::TreadModel(const BeltModel& belt, const TreadParameters& parameters,
         // k = G A / t with G = E / 3 (incompressible rubber).
         const double thickness = std::max(p.cap_base_height + depth, 1e-4);
         e.area = strip * arc * p.net_to_gross;
+        e.length = arc;
+        e.width = strip;
         e.normal_stiffness = p.rubber_modulus * e.area / thickness;
         e.progression_per_m = p.compression_progression / thickness;
         e.shear_stiffness = e.normal_stiffness / 3.0;
@@ -316,6 +455,7 @@ TreadModel::TreadModel(const BeltModel& belt, const TreadParameters& parameters,
         elements_.push_back(e);
         max_lateral_ = std::max(max_lateral_, std::abs(e.eta));
         max_height_ = std::max(max_height_, std::abs(e.height));
+        max_strip_half_ = std::max(max_strip_half_, 0.5 * std::max(e.length, e.width));
       }
     }
   }
@@ -399,8 +539,16 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
   // rotation, |Q e_y . e_z|, plus 0.2 rad of belt torsion and normal rotation), plus 5 mm for
   // the bending shape and the interpolation between the nodes.
   const double tilt = std::min(1.0, std::abs(rot(2, 1)) + 0.2);
-  const double reach_z = tread.max_height() + tread.max_lateral() * tilt + 0.005;
-  const double reach_xy = tread.max_height() + tread.max_lateral() + 0.005;
+  // With subpoints an element's strip reaches half its length or width beyond its centre (the
+  // strip's lateral axis is the axle's, so under camber its side drops by |e_l,z| W / 2).
+  const int subpoints = tread.parameters().subpoints;
+  const double strip_half = subpoints > 1 ? tread.max_strip_half() : 0.0;
+  const Eigen::Vector3d e_l = rot.col(1);
+  Eigen::Vector3d e_c = e_l.cross(Eigen::Vector3d::UnitZ());
+  e_c = e_c.norm() > 1e-6 ? e_c.normalized().eval() : Eigen::Vector3d::UnitX().eval();
+  const double strip_drop = strip_half * std::abs(e_l.z());
+  const double reach_z = tread.max_height() + tread.max_lateral() * tilt + 0.005 + strip_drop;
+  const double reach_xy = tread.max_height() + tread.max_lateral() + 0.005 + strip_half;
 
   // Rapid proximity test per segment: the box of its two nodes grown by the largest offset of
   // a surface point; if the belt line is higher above the road's bound than that, no element of
@@ -437,6 +585,7 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
   bool st_touched = false, st_rates = false, st_far = false;
   double st_bound = 0.0;  // [m] road bound over the station's reach
   const double spacing = tread.parameters().plane_spacing;
+  const double box = spacing + strip_half;  // [m] the plane's (and strip's) reach in x and y
   // the largest |c_kappa(eta)| = b |(eta / b)^2 - 1/12| over |eta| <= max_lateral
   const double belt_width = belt.parameters().width;
   const double c_kappa_max =
@@ -521,8 +670,9 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
         const double g1 = std::abs(rot.row(2).dot(lateral));
         const double g2 = std::abs(rot.row(2).dot(st.normal));
         const double reach = tread.max_lateral() * g1 +
-                             (tread.max_height() + std::abs(st.kappa) * c_kappa_max) * g2 + 1e-6;
-        const double grow = reach_xy + spacing;
+                             (tread.max_height() + std::abs(st.kappa) * c_kappa_max) * g2 + 1e-6 +
+                             strip_drop;
+        const double grow = reach_xy + box;
         st_bound = road.max_height(pw.x() - grow, pw.x() + grow, pw.y() - grow, pw.y() + grow, t);
         st_far = pw.z() - reach > st_bound;
       }
@@ -532,16 +682,38 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       const Offset off = element_offset(belt, st, e);
       const Eigen::Vector3d x_local = element_position(st, e, off);
       const Eigen::Vector3d xw = rim.position + rot * x_local;
-      // the plane height is the mean of three heights within +-spacing: above their bound (and
-      // so above the station's), no touch
-      if (xw.z() > st_bound) continue;
-      if (xw.z() > road.max_height(xw.x() - spacing, xw.x() + spacing, xw.y() - spacing,
-                                   xw.y() + spacing, t))
-        continue;
-      const RoadPlane plane = tangent_plane(road, xw.x(), xw.y(), t, spacing);
-      const Eigen::Vector3d& nr = plane.normal;
-      const double penetration = nr.z() * (plane.height_m - xw.z());
-      if (!(penetration > 0.0)) continue;
+      // the plane height is the mean of three heights within +-spacing (+-the strip with
+      // subpoints): above their bound (and so above the station's), no touch
+      const double tip_z = xw.z() - strip_drop;
+      if (tip_z > st_bound) continue;
+      const double box_top =
+          road.max_height(xw.x() - box, xw.x() + box, xw.y() - box, xw.y() + box, t);
+      if (tip_z > box_top) continue;
+      // Is the road planar across the element's strip? The second differences of the heights
+      // at its ends and sides against its centre; a step or an edge in the strip gives one of
+      // the order of its height, a smooth road h'' L^2 / 4 (a 2 mm element on a road curved at
+      // 1 m radius: 1e-6 m). Only then the strip's points (strip_normal), else the point law.
+      int m_c = 1, m_l = 1;
+      if (subpoints > 1 &&
+          box_top - road.min_height(xw.x() - box, xw.x() + box, xw.y() - box, xw.y() + box, t) >
+              kStripRoughness) {
+        const auto h = [&](double dc, double dl) {
+          const Eigen::Vector3d x = xw + dc * e_c + dl * e_l;
+          return road.height(x.x(), x.y(), t);
+        };
+        const double h0 = road.height(xw.x(), xw.y(), t);
+        const double lc = std::max(0.5 * e.length, spacing), ll = std::max(0.5 * e.width, spacing);
+        if (std::abs(h(lc, 0.0) + h(-lc, 0.0) - 2.0 * h0) > kStripRoughness) m_c = subpoints;
+        if (std::abs(h(0.0, ll) + h(0.0, -ll) - 2.0 * h0) > kStripRoughness) m_l = subpoints;
+      }
+      const bool on_strip = m_c * m_l > 1;
+      RoadPlane plane;
+      double penetration = 0.0;
+      if (!on_strip) {
+        plane = tangent_plane(road, xw.x(), xw.y(), t, spacing);
+        penetration = plane.normal.z() * (plane.height_m - xw.z());
+        if (!(penetration > 0.0)) continue;
+      }
       // local velocity X_dot = R W q_dot in the rim frame, R = M diag(1, 1, 1, eta, c_kappa, a,
       // a, a): with the station's rates sum n_a q_dot_a (qd_n) and D sum dn_a q_dot_a (qd_d),
       // X_dot = qd_n(x, y, z) + eta qd_n(beta) u + c_kappa qd_n(kappa) n + a qd_d
@@ -563,24 +735,61 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
                        : (rim.velocity + omega_x * (rot * x_local) + rot * x_dot).eval();
       const Eigen::Vector3d vs = quasi_static ? Eigen::Vector3d::Zero().eval()
                                               : sample.surface_velocity_mps;
-      const double penetration_rate = -nr.dot(xw_dot - vs);
       const double cn = quasi_static ? 0.0 : e.normal_damping;
-      // the rubber column, progressive in compression: F_s = k_n delta (1 + (beta / t) delta),
-      // dF_s/d delta = k_n (1 + 2 (beta / t) delta); plus the normal damper c_n delta_dot
-      const double spring = e.normal_stiffness * penetration * (1.0 + e.progression_per_m * penetration);
-      const double k_tangent = e.normal_stiffness * (1.0 + 2.0 * e.progression_per_m * penetration);
-      double fn = spring + cn * penetration_rate;
-      Eigen::RowVector3d dfn_dx = -k_tangent * nr.transpose();
-      Eigen::RowVector3d dfn_dv = -cn * nr.transpose();
+      // The normal force: magnitude fn along nr, its vector and tangents (kn = d F_n / d X_w,
+      // cnm = d F_n / d X_w_dot; dfn_dx, dfn_dv those of the magnitude), the covered share.
+      Eigen::Vector3d nr, normal_force;
+      Eigen::Matrix3d kn, cnm;
+      Eigen::RowVector3d dfn_dx, dfn_dv;
+      double fn = 0.0, spring = 0.0, penetration_rate = 0.0, coverage = 1.0, normal_power = 0.0;
+      if (!on_strip) {
+        nr = plane.normal;
+        penetration_rate = -nr.dot(xw_dot - vs);
+        // the rubber column, progressive in compression: F_s = k_n delta (1 + (beta / t) delta),
+        // dF_s/d delta = k_n (1 + 2 (beta / t) delta); plus the normal damper c_n delta_dot
+        spring = e.normal_stiffness * penetration * (1.0 + e.progression_per_m * penetration);
+        const double k_tangent =
+            e.normal_stiffness * (1.0 + 2.0 * e.progression_per_m * penetration);
+        fn = spring + cn * penetration_rate;
+        dfn_dx = -k_tangent * nr.transpose();
+        dfn_dv = -cn * nr.transpose();
+        normal_power = cn * penetration_rate * penetration_rate;
+      } else {
+        const StripNormal sn =
+            m_c > 1 ? strip_normal(road, t, xw, xw_dot - vs, e_c, e_l, true, m_c, m_l, e, cn)
+                    : strip_normal(road, t, xw, xw_dot - vs, e_c, e_l, false, m_l, 1, e, cn);
+        spring = sn.spring.norm();
+        if (!(sn.coverage > 0.0) || !(spring > 0.0)) continue;
+        nr = sn.spring / spring;  // the column's force direction
+        penetration = sn.penetration;
+        penetration_rate = -nr.dot(xw_dot - vs);
+        coverage = sn.coverage;
+        fn = nr.dot(sn.spring + sn.damper);
+        kn = sn.k;
+        cnm = sn.c;
+        dfn_dx = nr.transpose() * sn.k;
+        dfn_dv = nr.transpose() * sn.c;
+        normal_force = sn.spring + sn.damper;
+        normal_power = sn.damping_power;
+      }
       if (fn <= 0.0) {  // separating faster than the rubber recovers: touching, no force
         // the spring's energy int F_s d delta falls while no force does work: a loss of the law
         if (!quasi_static) out.clipped_normal_power += spring * std::max(0.0, -penetration_rate);
         fn = 0.0;
         dfn_dx.setZero();
         dfn_dv.setZero();
+        normal_force.setZero();
+        kn.setZero();
+        cnm.setZero();
       } else {
-        out.damping_power += cn * penetration_rate * penetration_rate;  // normal damper
+        out.damping_power += normal_power;  // normal dampers
+        if (!on_strip) {
+          normal_force = fn * nr;
+          kn = nr * dfn_dx;
+          cnm = nr * dfn_dv;
+        }
       }
+      const double area = e.area * coverage;  // [m^2] the rubber in contact
 
       // tangent-plane basis: road x projected, and n x t1
       Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - nr.x() * nr;
@@ -621,10 +830,12 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
         ssr.state.sticking = true;
       } else {
         in.normal_force = fn;
-        in.contact_pressure = fn / e.area;
+        in.contact_pressure = fn / area;
         in.time_step = dt;
         in.friction_scale = sample.friction_scale;
         StickSlipElement se;
+        // (a partly covered strip keeps its whole shear spring: its friction limit mu F_n, which
+        // follows the covered share, bounds the shear force; so the tangent needs no d/dcoverage)
         se.shear_stiffness = e.shear_stiffness;
         // Where mu falls with speed the shear damper must hold the massless tip (friction.h,
         // c_t > F_n max(-dmu/dv)); the floor uses the last step's normal force (the current one
@@ -653,7 +864,7 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       now.anchor = xw + basis * (ssr.state.anchor - in.position);
       out.contact_indices.push_back(element_index);
 
-      const Eigen::Vector3d fw = fn * nr + basis * ssr.force;
+      const Eigen::Vector3d fw = normal_force + basis * ssr.force;
       const Eigen::Vector3d f_rim = rot.transpose() * fw;
       const double w[kWeights] = {1.0, e.eta, off.c_kappa, off.a};
       for (int g = 0; g < kWeights; ++g) f_sum[g] += w[g] * f_rim;
@@ -663,18 +874,18 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       out.total_moment += (xw - rim.position).cross(fw);
       ++out.elements_in_contact;
       if (!ssr.state.sticking) ++out.elements_sliding;
-      out.contact_area += e.area;
-      out.peak_pressure = std::max(out.peak_pressure, fn / e.area);
+      out.contact_area += area;
+      out.peak_pressure = std::max(out.peak_pressure, fn / area);
       out.friction_power += ssr.friction_power;
       out.patch_min = out.patch_min.cwiseMin(xw.head<2>());
       out.patch_max = out.patch_max.cwiseMax(xw.head<2>());
 
       if (!options.with_jacobians) continue;
       // world tangents: dF_w/dX_w and dF_w/dX_w_dot
-      const Eigen::Matrix3d kw = nr * dfn_dx +
-                                 basis * (ssr.df_dp * basis.transpose() + ssr.df_dfn * dfn_dx);
-      const Eigen::Matrix3d cw = nr * dfn_dv +
-                                 basis * (ssr.df_dv * basis.transpose() + ssr.df_dfn * dfn_dv);
+      const Eigen::Matrix3d kw =
+          kn + basis * (ssr.df_dp * basis.transpose() + ssr.df_dfn * dfn_dx);
+      const Eigen::Matrix3d cw =
+          cnm + basis * (ssr.df_dv * basis.transpose() + ssr.df_dfn * dfn_dv);
       // rim frame: X_w = c + Q X, X_w_dot = c_dot + omega x (Q X) + Q X_dot, so
       // K_rim = Q^T (K_w + C_w [omega x]) Q and C_rim = Q^T C_w Q. The term d(J q_dot)/dq of the
       // rate is left out of the tangent (it vanishes at rest and is of the order of the belt's

@@ -57,6 +57,10 @@ class Road {
   /// rapid proximity test: a point above it cannot touch the road there. The default,
   /// +infinity, never rules anything out; concrete roads give a tight bound.
   virtual double max_height(double x0, double x1, double y0, double y1, double t) const;
+  /// [m] A lower bound of the height over the same box: with max_height it tells the contact
+  /// model where the road is level enough to need no closer look (ftire/tread.h, subpoints).
+  /// The default, -infinity, rules nothing out.
+  virtual double min_height(double x0, double x1, double y0, double y1, double t) const;
 };
 
 /// A road tangent plane at a point: the plane's height there and its unit upward normal.
@@ -82,6 +86,7 @@ class FlatRoad final : public Road {
   RoadSample sample(double x, double y, double t) const override;
   double height(double x, double y, double t) const override;
   double max_height(double x0, double x1, double y0, double y1, double t) const override;
+  double min_height(double x0, double x1, double y0, double y1, double t) const override;
 
  private:
   double height_m_;
@@ -131,6 +136,8 @@ class CleatRoad final : public Road {
   double height(double x, double y, double t) const override;
   /// Exact for an infinite bar; an upper bound for a finite one.
   double max_height(double x0, double x1, double y0, double y1, double t) const override;
+  /// 0, the road beside the bar (the bar is never below it)
+  double min_height(double x0, double x1, double y0, double y1, double t) const override;
 
   const CleatSpec& spec() const { return spec_; }
 

@@ -202,6 +202,10 @@ struct Discretization {
   long random_seed = 1;  ///< [-] seed for random placement, >= 0
   /// [rad] rim rotation above which a time step is split into substeps (default 1 deg)
   double max_rim_rotation_per_step = 0.017453292519943295;
+  /// [-] 1..16: where the road is not planar under a contact element (a cleat edge), its
+  /// normal force is spread over contact_subpoints x contact_subpoints points of its strip
+  /// (TreadParameters::subpoints); 1 (the default when the key is absent) = one point each
+  int contact_subpoints = 1;
   bool operator==(const Discretization&) const = default;
 };
 

@@ -74,6 +74,12 @@ struct TreadParameters {
   double surface_height = 0.0;
   /// [m] > 0, spacing of the three road heights of the tangent plane
   double plane_spacing = 0.001;
+  /// [-] 1..16: where the road is not planar under an element (a step, an edge, a kink: the
+  /// second difference of the heights across its strip exceeds 10 um), its normal force is
+  /// the sum over subpoints x subpoints points spread over its strip (each with its own
+  /// tangent plane, spacing plane_spacing / subpoints), so that a cleat edge crossing the strip
+  /// changes the force continuously instead of by a whole element; 1 = the point law everywhere
+  int subpoints = 1;
 
   /// Empty when valid; else names the field and the bound it violates.
   std::string Validate() const;
@@ -101,6 +107,8 @@ struct TreadElement {
   double shear_stiffness = 0.0;   ///< k_t [N/m]
   double shear_damping = 0.0;     ///< c_t [N s/m] (raised per step where mu falls with speed)
   double area = 0.0;              ///< [m^2] rubber area (net) carried by the element
+  double length = 0.0;            ///< [m] the element's strip along the circumference (surface)
+  double width = 0.0;             ///< [m] the element's strip across the tread
   double sin_theta = 0.0, cos_theta = 1.0;  ///< of the reference angle theta_e (cached)
 };
 
@@ -123,13 +131,15 @@ class TreadModel {
   double max_lateral() const { return max_lateral_; }
   /// [m] the largest unloaded surface height h(eta) above the belt line
   double max_height() const { return max_height_; }
+  /// [m] the largest half length or half width of an element's strip
+  double max_strip_half() const { return max_strip_half_; }
 
  private:
   TreadParameters parameters_;
   std::vector<TreadElement> elements_;
   std::vector<int> segment_begin_;  // N + 1 offsets into elements_
   FrictionLaw friction_;
-  double max_lateral_ = 0.0, max_height_ = 0.0;
+  double max_lateral_ = 0.0, max_height_ = 0.0, max_strip_half_ = 0.0;
 };
 
 /// A contact element's memory between steps.
