@@ -605,7 +605,9 @@ TEST(Preprocess, AFittedTargetThatCouldNotBeEvaluatedIsNotMet) {
 // docs/ftire-fit.md (the shipped start data with the in-plane frequencies x 0.92 / x 1.08 and
 // damping ratios x 0.75 / x 1.30, at 150 segments and 1 mm), whose transversal cleat path stalled
 // at its last point (25 mm) in the report, so that the fitted point at 15 mm read NaN and the
-// converged solve was rejected.
+// converged solve was rejected. (Found on the start data of before the contact strip integral;
+// on today's data the path does not fail, and the test still asks every fitted point to be
+// finite and every missing one to say why.)
 TEST(Preprocess, AValidationPointWhosePathFailsLeavesTheFittedPointsBeforeIt) {
   TireDataFile f = load_tire_data_file(std::string(FTIRE_SOURCE_DIR) + "/designs/205_55R16/measurements/start.yaml");
   f.preprocessed.reset();

@@ -4,9 +4,8 @@
 # The in-plane modes dominate Fx and Fz after a transversal cleat: first their frequencies (two
 # starts, to see whether the cost has other minima), then frequencies and damping ratios together.
 fit_plan: 1
-# The simulation runs at start.yaml's discretization (100 segments, 10 lines, 2 mm: at the true
-# values it reproduces the finer measurements to about twice their noise; 80 / 5 / 4 mm leaves
-# 40 % of the channels' spread unexplained) and at
+# The simulation runs at start.yaml's discretization (100 segments, 10 lines, 2 mm, 8 contact
+# subpoints: the cleat edges integrated over each element's strip, docs/ftire-tread.md) and at
 simulation:
   step: 0.5 ms            # the measurements were simulated at 0.25 ms and 150 / 10 / 1 mm
 nuisance: offset_drift    # per test and channel, removed exactly in every evaluation

@@ -1,20 +1,23 @@
 # SYNTHETIC "truth" for the shipped fit example (docs/ftire-fit.md): NOT a measured tire.
-# The basic data of tests/data/ftire/model_205_55R16.yaml (computed by the FTire model from known
-# internal data), 2.5 bar set only, with four items changed by hand to be found by the fit:
-#   modal[0].modes.in_plane_rotation.frequency      x 1.04  (40.001 -> 41.601 Hz)
-#   modal[0].modes.in_plane_rotation.damping_ratio  x 1.20  (0.0500 -> 0.0600)
-#   modal[0].modes.in_plane_translation.frequency   x 0.97  (79.703 -> 77.311 Hz)
-#   modal[0].modes.in_plane_translation.damping_ratio x 0.85 (0.0595 -> 0.0506)
-# Discretization finer than the fit's (150 segments, 10 lines, 1 mm; the tests run at 0.25 ms),
-# so that the fit does not meet its own discretization. The cleat tests beside this file were
-# simulated from it by scripts/make-synthetic-measurements.
+# How the basic data was made (2026-12-18): the internal data that preprocessing derived from
+# tests/data/ftire/model_205_55R16.yaml (2.5 bar) at 100 segments / 2 mm, evaluated by the
+# model's own analyses (ftire-sim info on it, hand-set) at 150 segments, 10 lines, 1 mm, 8
+# contact subpoints: every modal and static item below is what that model computes.
+# Four items then changed by hand, to be found by the fit:
+#   modal[0].modes.in_plane_rotation.frequency        x 1.04
+#   modal[0].modes.in_plane_rotation.damping_ratio    x 1.20
+#   modal[0].modes.in_plane_translation.frequency     x 0.97
+#   modal[0].modes.in_plane_translation.damping_ratio x 0.85
+# Discretization finer than the fit's (150 segments, 10 lines, 1 mm, 8 contact subpoints; the
+# tests run at 0.25 ms), so that the fit does not meet its own discretization. The cleat tests
+# beside this file were simulated from it by scripts/make-synthetic-measurements.
 # FTire tire data file, schema version 1 (docs/data-file.md).
 # Basic data. Numbers are SI (m, kg, s, N, Pa gauge, rad, K), the unit in each comment.
 # Preprocessed internal data, if any, follows as a second document after a line ---.
 schema_version: 1
 identification:
   size: "205/55 R16 91V"
-  name: "SYNTHETIC 205/55 R16 91V: basic data computed by the FTire model (preprocessing tests)"
+  name: "SYNTHETIC 205/55 R16 91V: basic data computed by the FTire model (fit example)"
 geometry:
   rolling_circumference: 1.93  # m
   overall_diameter: 0.632  # m
@@ -40,22 +43,22 @@ modal:
   - pressure: 250000.0  # Pa
     modes:
       in_plane_rotation:
-        frequency: 41.601  # Hz
-        damping_ratio: 0.0600245  # -
+        frequency: 41.6010400009817  # Hz
+        damping_ratio: 0.06002447999868892  # -
       in_plane_translation:
-        frequency: 77.3114  # Hz
-        damping_ratio: 0.0506048  # -
+        frequency: 77.31160932440777  # Hz
+        damping_ratio: 0.05060500607479006  # -
       out_of_plane_translation:
-        frequency: 44.99913828409839  # Hz
-        damping_ratio: 0.04998998333340146  # -
+        frequency: 44.999138283062834  # Hz
+        damping_ratio: 0.049989983334839456  # -
       out_of_plane_rotation:
-        frequency: 49.61799304804514  # Hz
-        damping_ratio: 0.06966510310710089  # -
+        frequency: 49.619763967169455  # Hz
+        damping_ratio: 0.06966254750894178  # -
 static:
   - pressure: 250000.0  # Pa
     flat:
       deflection: [0.005, 0.01, 0.015, 0.02, 0.025]  # m
-      fz: [1277.88, 2743.43, 4402.54, 6279.31, 8375.84]  # N
+      fz: [1283.2463431100002, 2749.3827992448964, 4409.327032915489, 6286.620151852884, 8380.704474289414]  # N
     cleat_transversal:
       cleat:
         width: 0.02  # m
@@ -63,7 +66,7 @@ static:
         profile: rect
         edge: 0.0  # m
       deflection: [0.005, 0.01, 0.015, 0.02, 0.025]  # m
-      fz: [1145.93, 2275.86, 3395.76, 4508, 5618.37]  # N
+      fz: [1160.0600091429135, 2313.6551971790577, 3466.217613110208, 4619.745080310498, 5780.242645687779]  # N
     cleat_longitudinal:
       cleat:
         width: 0.02  # m
@@ -71,11 +74,11 @@ static:
         profile: rect
         edge: 0.0  # m
       deflection: [0.005, 0.01, 0.015, 0.02, 0.025]  # m
-      fz: [482.8530306478037, 1235.210491072366, 2266.6461088569545, 3746.5671446573397, 5434.744893066094]  # N
+      fz: [453.6046887405022, 1171.6508748082501, 2126.242866471918, 3549.992685632137, 5184.083209128013]  # N
     camber_flat:
       camber: 0.10471975511965977  # rad
       deflection: [0.005, 0.01, 0.015, 0.02, 0.025]  # m
-      fz: [252.73025295883878, 1098.954311287471, 2210.042369169544, 3709.581475078477, 5471.161863490102]  # N
+      fz: [253.07539126716324, 1102.4218784396244, 2213.712935760494, 3714.691344709377, 5478.479125950068]  # N
 operating:
   nominal_pressure: 250000.0  # Pa
   nominal_load: 4500.0  # N
@@ -87,6 +90,7 @@ discretization:
   contact_placement: parallel
   random_seed: 1
   max_rim_rotation_per_step: 0.017453292519943295  # rad
+  contact_subpoints: 8
 provenance:
   tool: "model_basic_data (tests)"
   date: "2026-12-17"
@@ -98,33 +102,33 @@ provenance:
 # basic_data_sha256 is the SHA-256 of the first document's bytes and the preprocessing
 # version matches. Values are SI; their meaning is documented by the model.
 preprocessed:
-  basic_data_sha256: "7729731a5cf9212027c1fac7fb863e8aa3d8ddd7055f82e6a8a63ef135b904d3"
+  basic_data_sha256: "13f46d066ebbc130db8c5b9330f7fbea79d17b20f7d7b7cde09116121eeac675"
   preprocessing_version: "1"
   hand_parameterized: false
   internal:
     belt_radius_m: 0.304
     belt_width_m: 0.1504
-    belt_pressure_width_m: 0.07996948385989618
+    belt_pressure_width_m: 0.07999970314018322
     belt_pressure_width_pressure_sensitivity: 0.0
     belt_mass_kg: 6.4799999999999995
     belt_reference_pressure_pa: 250000.0
-    belt_radial_stiffness_n_m2: 1379358.281656436
-    belt_radial_stiffness_quadratic_n_m3: 5479425.06852388
+    belt_radial_stiffness_n_m2: 1379366.6262733878
+    belt_radial_stiffness_quadratic_n_m3: 5312416.844211333
     belt_radial_stiffness_cubic_n_m4: 0.0
-    belt_radial_damping_n_s_m2: 229.28913840543626
-    belt_radial_maxwell_stiffness_n_m2: 68967.9140828218
-    belt_radial_maxwell_damping_n_s_m2: 137.93582816564358
-    belt_radial_friction_stiffness_n_m2: 2.2544718276702235e-12
-    belt_radial_friction_force_n_m: 2.2544718276702234e-15
+    belt_radial_damping_n_s_m2: 229.2913824097188
+    belt_radial_maxwell_stiffness_n_m2: 68968.33131366939
+    belt_radial_maxwell_damping_n_s_m2: 137.9366626273388
+    belt_radial_friction_stiffness_n_m2: 7.332602337439763e-24
+    belt_radial_friction_force_n_m: 7.332602337439764e-27
     belt_radial_pressure_sensitivity: 0.5
     belt_radial_damping_pressure_sensitivity: 0.0
     belt_radial_friction_stiffness_pressure_sensitivity: 0.5
     belt_radial_stiffness_quadratic_pressure_sensitivity: 0.5
     belt_radial_friction_force_pressure_sensitivity: 0.0
-    belt_tangential_stiffness_n_m2: 231786.870143318
+    belt_tangential_stiffness_n_m2: 231787.31588752853
     belt_tangential_stiffness_quadratic_n_m3: 0.0
     belt_tangential_stiffness_cubic_n_m4: 0.0
-    belt_tangential_damping_n_s_m2: 106.45443009707922
+    belt_tangential_damping_n_s_m2: 106.45449698476159
     belt_tangential_maxwell_stiffness_n_m2: 0.0
     belt_tangential_maxwell_damping_n_s_m2: 0.0
     belt_tangential_friction_stiffness_n_m2: 0.0
@@ -134,10 +138,10 @@ preprocessed:
     belt_tangential_friction_stiffness_pressure_sensitivity: 0.5
     belt_tangential_stiffness_quadratic_pressure_sensitivity: 0.5
     belt_tangential_friction_force_pressure_sensitivity: 0.0
-    belt_lateral_stiffness_n_m2: 271200.0000112433
+    belt_lateral_stiffness_n_m2: 271199.9999822377
     belt_lateral_stiffness_quadratic_n_m3: 0.0
     belt_lateral_stiffness_cubic_n_m4: 0.0
-    belt_lateral_damping_n_s_m2: 95.90000000110346
+    belt_lateral_damping_n_s_m2: 95.90000000055173
     belt_lateral_maxwell_stiffness_n_m2: 0.0
     belt_lateral_maxwell_damping_n_s_m2: 0.0
     belt_lateral_friction_stiffness_n_m2: 0.0
@@ -148,18 +152,18 @@ preprocessed:
     belt_lateral_stiffness_quadratic_pressure_sensitivity: 0.5
     belt_lateral_friction_force_pressure_sensitivity: 0.0
     belt_torsion_to_rim_stiffness_n_rad: 0.0
-    belt_torsion_to_rim_damping_n_s_rad: 4.411198709201109
+    belt_torsion_to_rim_damping_n_s_rad: 4.410279514485657
     belt_torsion_to_rim_pressure_sensitivity: 0.5
     belt_torsion_to_rim_damping_pressure_sensitivity: 0.0
-    belt_bending_to_rim_stiffness_n_rad: 391.01550992850207
+    belt_bending_to_rim_stiffness_n_rad: 383.3109304235036
     belt_bending_to_rim_damping_n_s_rad: 0.0
     belt_bending_to_rim_pressure_sensitivity: 0.0
     belt_bending_to_rim_damping_pressure_sensitivity: 0.0
     belt_extension_stiffness_n: 3008000.0
     belt_extension_pressure_sensitivity: 0.0
-    belt_in_plane_bending_stiffness_n_m2: 5.870052484296748
+    belt_in_plane_bending_stiffness_n_m2: 6.382668353769919
     belt_in_plane_bending_pressure_sensitivity: 0.0
     belt_out_of_plane_bending_stiffness_n_m2: 806.4170818370375
     belt_out_of_plane_bending_pressure_sensitivity: 0.0
-    belt_torsion_stiffness_n_m2: 41.61171138779122
+    belt_torsion_stiffness_n_m2: 40.393319793469054
     belt_torsion_pressure_sensitivity: 0.0
