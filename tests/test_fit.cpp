@@ -76,6 +76,13 @@ TEST(FitPlan, BadPlansAreLocatedErrors) {
   expect_plan_error("fit_plan: 1\nchannels: [fz, fq]\nstages:\n  - parameters:\n      - {key: '" + kRot +
                         "', bounds: [30 Hz, 50 Hz]}\n",
                     "fq", 2);
+  // how candidates are preprocessed: warm or cold, nothing else
+  expect_plan_error("fit_plan: 1\npreprocess_start: hot\nstages:\n  - parameters:\n      - {key: '" + kRot +
+                        "', bounds: [30 Hz, 50 Hz]}\n",
+                    "cold", 2);
+  EXPECT_TRUE(load_plan_text("fit_plan_cold", "fit_plan: 1\npreprocess_start: cold\nstages:\n  - parameters:\n"
+                             "      - {key: '" + kRot + "', bounds: [30 Hz, 50 Hz]}\n")
+                  .preprocess_cold);
 }
 
 // A table item is a factor on every entry; keys list what the file has.

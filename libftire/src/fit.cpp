@@ -361,7 +361,7 @@ class Evaluator {
     po.reassess = false;  // the targets as the solver met them: one static evaluation less per pressure
     po.threads = threads;
     po.max_iterations = 60;
-    if (warm) {
+    if (warm && !plan_.preprocess_cold) {
       po.warm_start = warm->values;
       po.warm_jacobians = warm->jacobians;
     }

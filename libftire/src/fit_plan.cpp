@@ -213,6 +213,8 @@ FitPlan load_fit_plan(const std::string& path, const TireData& base) {
                                                     plan.preprocess_warm_tolerance, {0.0, 1e-2});
   plan.preprocess_floor =
       root.quantity_or("preprocess_floor", Dimension::kDimensionless, plan.preprocess_floor, {0.0, 0.1});
+  if (auto v = root.optional("preprocess_start"))
+    plan.preprocess_cold = v->choice({"warm", "cold"}) == "cold";
   if (auto v = root.optional("seed")) plan.seed = static_cast<unsigned long>(v->number({0.0, 4294967295.0}));
   if (auto v = root.optional("channels")) plan.channels = parse_channels(*v);
   if (auto v = root.optional("window")) plan.window = parse_window(*v);

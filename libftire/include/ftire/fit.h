@@ -113,6 +113,13 @@ struct FitPlan {
   /// target is within this relative error (a static floor the fit's discretization cannot get
   /// below, e.g. 100 segments against data made at 150); counted in FitSummary::floor_accepted
   double preprocess_floor = 0.0;
+  /// plan key preprocess_start: false = "warm" (from the stage's start point), true = "cold":
+  /// every candidate preprocessed from the ring estimates of its own basic data, as
+  /// preprocessing of a data file does. The static unknowns are ill-conditioned (several
+  /// internal sets meet the static targets within tolerance, with different cleat responses),
+  /// so a warm-started candidate can end on another of them than the same basic data
+  /// preprocessed on its own (docs/ftire-fit.md "Accuracy")
+  bool preprocess_cold = false;
   std::vector<FitChannel> channels = {{Load::kFx, 1.0}, {Load::kFz, 1.0}};
   FitWindow window;
   std::vector<FitTestSettings> tests;
