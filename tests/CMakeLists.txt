@@ -22,8 +22,8 @@ function(ftire_add_test name)
   if(name STREQUAL "test_fit")
     math(EXPR timeout "${FTIRE_TEST_TIMEOUT} * 4")
   elseif(name STREQUAL "test_fit_recovery")
-    # the shipped fit itself: about 5 min alone on two threads, longer beside other tests
-    math(EXPR timeout "${FTIRE_TEST_TIMEOUT} * 15")
+    # the shipped fit itself: 8.5 min alone on two threads, longer beside other tests
+    math(EXPR timeout "${FTIRE_TEST_TIMEOUT} * 20")
   elseif(name STREQUAL "test_preprocess")
     math(EXPR timeout "${FTIRE_TEST_TIMEOUT} * 2")
   endif()

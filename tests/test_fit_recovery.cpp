@@ -4,9 +4,10 @@
 // (150 segments, 1 mm, 0.25 ms against the fit's 100 segments, 2 mm, 0.5 ms) with 15 N noise,
 // offsets and drifts. The start is 4 %, 3 %, 17 % and 18 % off the truth in the two in-plane
 // frequencies and damping ratios; the bar for the fitted items is 3 % of the truth.
-// Measured 2026-12-18 (final cost 0.0232): +0.01 %, +0.13 %, +2.54 %, -2.21 %. The whole fit
-// runs here (about 5 min on two threads), which is why this test has a file of its own and a
-// longer time limit (tests/CMakeLists.txt).
+// Measured 2026-12-18 (final cost 0.0232, 83 evaluations): +0.07 %, -0.05 %, +2.67 %, -1.43 %
+// (the two other recovery sets of docs/ftire-fit.md: within 1 %). The whole fit runs here
+// (8.5 min alone on two threads), which is why this test has a file of its own and a longer
+// time limit (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 
 #include <filesystem>

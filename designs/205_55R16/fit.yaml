@@ -8,6 +8,12 @@ fit_plan: 1
 # subpoints: the cleat edges integrated over each element's strip, docs/ftire-tread.md) and at
 simulation:
   step: 0.5 ms            # the measurements were simulated at 0.25 ms and 150 / 10 / 1 mm
+# Every candidate preprocessed from its own ring estimates, as a data file is: its static unknowns
+# are ill-conditioned, and a warm start from the stage's start point ends on other internal data
+# than the candidate's basic data on its own (docs/ftire-fit.md "Accuracy"); 1e-3 so that
+# neighbouring candidates end close enough together for the finite differences.
+preprocess_start: cold
+preprocess_tolerance: 1e-3
 nuisance: offset_drift    # per test and channel, removed exactly in every evaluation
 finite_difference_step: 0.01   # of ln(value): 1 %, well above the preprocessing's noise
 channels: {fx: 1, fz: 1}
