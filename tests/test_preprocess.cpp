@@ -623,10 +623,13 @@ TEST(Preprocess, AValidationPointWhosePathFailsLeavesTheFittedPointsBeforeIt) {
   const PreprocessSummary s = preprocess_tire_data(f, "set2", o);
   EXPECT_TRUE(s.ok()) << s.FullReport();
   for (const PreprocessTarget& t : s.targets) {
-    if (t.fitted) EXPECT_TRUE(std::isfinite(t.achieved)) << t.key << ": " << t.note;
+    if (t.fitted) {
+      EXPECT_TRUE(std::isfinite(t.achieved)) << t.key << ": " << t.note;
+    }
     // a point that could not be computed says why
-    if (!std::isfinite(t.achieved) && t.key.find(".fz[") != std::string::npos)
+    if (!std::isfinite(t.achieved) && t.key.find(".fz[") != std::string::npos) {
       EXPECT_NE(t.note.find("not computed"), std::string::npos) << t.key << ": " << t.note;
+    }
   }
 }
 
