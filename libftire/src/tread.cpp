@@ -689,10 +689,9 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
       const double box_top =
           road.max_height(xw.x() - box, xw.x() + box, xw.y() - box, xw.y() + box, t);
       if (tip_z > box_top) continue;
-      // Is the road planar across the element's strip? The second differences of the heights
-      // at its ends and sides against its centre; a step or an edge in the strip gives one of
-      // the order of its height, a smooth road h'' L^2 / 4 (a 2 mm element on a road curved at
-      // 1 m radius: 1e-6 m). Only then the strip's points (strip_normal), else the point law.
+      // Is the road planar across the element's strip (kStripRoughness: the second differences
+      // of the heights at its ends and sides against its centre)? If not, the strip integral
+      // (strip_normal) along the rough axis; else the point law.
       int m_c = 1, m_l = 1;
       if (subpoints > 1 &&
           box_top - road.min_height(xw.x() - box, xw.x() + box, xw.y() - box, xw.y() + box, t) >
@@ -753,13 +752,17 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
         fn = spring + cn * penetration_rate;
         dfn_dx = -k_tangent * nr.transpose();
         dfn_dv = -cn * nr.transpose();
+        normal_force = fn * nr;
+        kn = nr * dfn_dx;
+        cnm = nr * dfn_dv;
         normal_power = cn * penetration_rate * penetration_rate;
       } else {
-        const StripNormal sn =
-            m_c > 1 ? strip_normal(road, t, xw, xw_dot - vs, e_c, e_l, true, m_c, m_l, e, cn)
-                    : strip_normal(road, t, xw, xw_dot - vs, e_c, e_l, false, m_l, 1, e, cn);
+        // along the circumference when that axis is rough (then m_l rows across), else across
+        const bool along_c = m_c > 1;
+        const StripNormal sn = strip_normal(road, t, xw, xw_dot - vs, e_c, e_l, along_c,
+                                            along_c ? m_c : m_l, along_c ? m_l : 1, e, cn);
         spring = sn.spring.norm();
-        if (!(sn.coverage > 0.0) || !(spring > 0.0)) continue;
+        if (!(spring > 0.0)) continue;
         nr = sn.spring / spring;  // the column's force direction
         penetration = sn.penetration;
         penetration_rate = -nr.dot(xw_dot - vs);
@@ -783,11 +786,6 @@ void evaluate_contact(const BeltModel& belt, const TreadModel& tread, const Road
         cnm.setZero();
       } else {
         out.damping_power += normal_power;  // normal dampers
-        if (!on_strip) {
-          normal_force = fn * nr;
-          kn = nr * dfn_dx;
-          cnm = nr * dfn_dv;
-        }
       }
       const double area = e.area * coverage;  // [m^2] the rubber in contact
 
